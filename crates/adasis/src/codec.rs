@@ -12,15 +12,46 @@ fn tidy(value: f64) -> f64 {
     (value * 1e6).round() / 1e6
 }
 
-/// `(scale, offset, unit)` of a linear field; `(1, 0, "")` for any other coding.
-fn linear_of(spec: &FieldSpec) -> (f64, f64, &'static str) {
-    match spec.coding() {
-        Coding::Linear {
-            scale,
-            offset,
-            unit,
-        } => (scale, offset, unit),
-        _ => (1.0, 0.0, ""),
+/// The scale of a linear field (the identity for any other coding).
+#[derive(Clone, Copy)]
+struct Scale {
+    raw_offset: i64,
+    numerator: f64,
+    denominator: f64,
+    unit: &'static str,
+}
+
+impl Scale {
+    fn of(spec: &FieldSpec) -> Scale {
+        match spec.coding() {
+            Coding::Linear {
+                raw_offset,
+                numerator,
+                denominator,
+                unit,
+            } => Scale {
+                raw_offset,
+                numerator,
+                denominator,
+                unit,
+            },
+            _ => Scale {
+                raw_offset: 0,
+                numerator: 1.0,
+                denominator: 1.0,
+                unit: "",
+            },
+        }
+    }
+
+    /// The physical value of a (sign-extended) code: one rounding, in the division.
+    fn physical(self, value: i128) -> f64 {
+        (value + i128::from(self.raw_offset)) as f64 * self.numerator / self.denominator
+    }
+
+    /// The nearest code of a physical value, unclamped.
+    fn steps(self, physical: f64) -> f64 {
+        (physical * self.denominator / self.numerator).round() - self.raw_offset as f64
     }
 }
 
@@ -94,8 +125,9 @@ impl Reader {
         if spec.not_available_code() == Some(raw) {
             return Ok(None);
         }
-        let (scale, offset, _) = linear_of(spec);
-        Ok(Some(spec.extract_value(self.word) as f64 * scale + offset))
+        Ok(Some(
+            Scale::of(spec).physical(spec.extract_value(self.word)),
+        ))
     }
 
     /// A coded field read through `from_code`; a code it does not know is an error.
@@ -258,12 +290,12 @@ impl Writer {
         let Some(value) = value else {
             return self.optional(spec, None);
         };
-        let (scale, offset, unit) = linear_of(spec);
+        let scale = Scale::of(spec);
         let (low, high) = valid_value_range(spec);
         if !value.is_finite() {
             return Err(self.error(spec, value, "is not a finite number".to_owned()));
         }
-        let steps = ((value - offset) / scale).round();
+        let steps = scale.steps(value);
         let raw = (steps >= low as f64 && steps <= high as f64)
             .then(|| spec.raw_of(steps as i128))
             .flatten()
@@ -274,8 +306,9 @@ impl Writer {
                 Ok(())
             }
             None => {
-                let low = tidy(low as f64 * scale + offset);
-                let high = tidy(high as f64 * scale + offset);
+                let low = tidy(scale.physical(low));
+                let high = tidy(scale.physical(high));
+                let unit = scale.unit;
                 Err(self.error(
                     spec,
                     value,

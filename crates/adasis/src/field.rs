@@ -12,12 +12,17 @@ pub enum Coding {
     Flag,
     /// A coded value; the typed message maps each code to an enumeration variant.
     Enum,
-    /// A scaled value: `physical = raw × scale + offset`, in `unit`.
+    /// A scaled value: `physical = (raw + raw_offset) × numerator / denominator`, in
+    /// `unit`. The scale is a ratio of integers (`100 / 30` %, `360 / 254` °, `1 / 5` m/s)
+    /// so that a code reads as the correctly rounded value of its exact rational meaning:
+    /// speed code 164 is 20 m/s, not 20.000000000000004.
     Linear {
-        /// Physical units per raw step.
-        scale: f64,
-        /// Physical value of raw 0.
-        offset: f64,
+        /// The raw code of physical 0 is `-raw_offset`.
+        raw_offset: i64,
+        /// Numerator of the physical units per raw step (an integer, exact in `f64`).
+        numerator: f64,
+        /// Denominator of the physical units per raw step (an integer, exact in `f64`).
+        denominator: f64,
         /// Unit of the physical value, e.g. `"m/s"`.
         unit: &'static str,
     },

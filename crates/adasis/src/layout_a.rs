@@ -10,18 +10,20 @@ use crate::layout::{
     StubLayout,
 };
 
-const fn linear(scale: f64, offset: f64, unit: &'static str) -> Coding {
+/// `physical = (raw + raw_offset) × numerator / denominator` in `unit`.
+const fn linear(raw_offset: i64, numerator: f64, denominator: f64, unit: &'static str) -> Coding {
     Coding::Linear {
-        scale,
-        offset,
+        raw_offset,
+        numerator,
+        denominator,
         unit,
     }
 }
 
-/// Percent per step of the 5-bit probabilities (0..=30 ↔ 0..=100 %).
-const PERCENT_PER_STEP: f64 = 100.0 / 30.0;
-/// Degrees per step of the 8-bit angles (254 steps per turn).
-const DEG_PER_STEP: f64 = 360.0 / 254.0;
+/// The 5-bit probabilities: 0..=30 ↔ 0..=100 %.
+const PERCENT: Coding = linear(0, 100.0, 30.0, "%");
+/// The 8-bit angles: 254 steps per turn.
+const DEGREES: Coding = linear(0, 360.0, 254.0, "deg");
 
 // Common header (spec §2.1).
 const MESSAGE_TYPE: FieldSpec = FieldSpec::new("message_type", 61, 3, Coding::Enum);
@@ -32,13 +34,8 @@ const RETR: FieldSpec = FieldSpec::new("retr", 33, 1, Coding::Flag);
 const UPDATE: FieldSpec = FieldSpec::new("update", 32, 1, Coding::Flag);
 
 // Fields SEGMENT and STUB share (spec §2.3, §2.4).
-const RELATIVE_PROBABILITY: FieldSpec = FieldSpec::new(
-    "relative_probability_percent",
-    27,
-    5,
-    linear(PERCENT_PER_STEP, 0.0, "%"),
-)
-.not_available(31);
+const RELATIVE_PROBABILITY: FieldSpec =
+    FieldSpec::new("relative_probability_percent", 27, 5, PERCENT).not_available(31);
 const FUNCTIONAL_ROAD_CLASS: FieldSpec =
     FieldSpec::new("functional_road_class", 24, 3, Coding::Integer).not_available(7);
 const PART_OF_CALCULATED_ROUTE: FieldSpec =
@@ -84,10 +81,10 @@ pub const LAYOUT_A: Layout = Layout {
             "position_probability_percent",
             33,
             5,
-            linear(PERCENT_PER_STEP, 0.0, "%"),
+            PERCENT,
         )
         .not_available(31),
-        position_age_ms: FieldSpec::new("position_age_ms", 24, 9, linear(5.0, 0.0, "ms"))
+        position_age_ms: FieldSpec::new("position_age_ms", 24, 9, linear(0, 5.0, 1.0, "ms"))
             .not_available(511),
         reserved: FieldSpec::new("reserved", 23, 1, Coding::Reserved),
         position_confidence: FieldSpec::new("position_confidence", 20, 3, Coding::Integer)
@@ -99,19 +96,15 @@ pub const LAYOUT_A: Layout = Layout {
                 last: 6,
                 why: "reserved",
             }]),
-        speed_mps: FieldSpec::new("speed_mps", 8, 9, linear(0.2, -12.8, "m/s")).not_available(511),
-        relative_heading_deg: FieldSpec::new(
-            "relative_heading_deg",
-            0,
-            8,
-            linear(DEG_PER_STEP, 0.0, "deg"),
-        )
-        .not_available(255)
-        .invalid(&[InvalidCodes {
-            first: 254,
-            last: 254,
-            why: "reserved (probably special, spec §2.2)",
-        }]),
+        speed_mps: FieldSpec::new("speed_mps", 8, 9, linear(-64, 1.0, 5.0, "m/s"))
+            .not_available(511),
+        relative_heading_deg: FieldSpec::new("relative_heading_deg", 0, 8, DEGREES)
+            .not_available(255)
+            .invalid(&[InvalidCodes {
+                first: 254,
+                last: 254,
+                why: "reserved (probably special, spec §2.2)",
+            }]),
     },
     segment: SegmentLayout {
         offset_m: OFFSET,
@@ -162,8 +155,7 @@ pub const LAYOUT_A: Layout = Layout {
         part_of_calculated_route: PART_OF_CALCULATED_ROUTE,
         complex_intersection: COMPLEX_INTERSECTION,
         form_of_way: FORM_OF_WAY,
-        turn_angle_deg: FieldSpec::new("turn_angle_deg", 8, 8, linear(DEG_PER_STEP, 0.0, "deg"))
-            .not_available(255),
+        turn_angle_deg: FieldSpec::new("turn_angle_deg", 8, 8, DEGREES).not_available(255),
         last_stub_at_offset: FieldSpec::new("last_stub_at_offset", 7, 1, Coding::Flag),
         right_of_way: FieldSpec::new("right_of_way", 5, 2, Coding::Integer),
         num_lanes_opposite_dir: NUM_LANES_OPPOSITE_DIR,

@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use rtdas_planner::{CoastMode, RegenModel};
 
+use crate::adasis_command::AdasisCommand;
 use crate::horizon_source::MapArgs;
 
 /// rtdas: Real-Time Driver Advisory System for fuel economy.
@@ -34,6 +35,9 @@ pub enum Command {
     /// Inspect vehicle files.
     #[command(subcommand)]
     Vehicle(VehicleCommand),
+    /// ADASIS v2 over CAN: decode candump logs.
+    #[command(subcommand)]
+    Adasis(AdasisCommand),
 }
 
 /// Output formats of `plan`.

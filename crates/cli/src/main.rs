@@ -1,5 +1,6 @@
 //! The `rtdas` command-line tool.
 
+mod adasis_command;
 mod cli;
 mod geojson;
 mod horizon_source;
@@ -15,6 +16,7 @@ use std::process::ExitCode;
 
 use clap::Parser;
 
+use crate::adasis_command::AdasisCommand;
 use crate::cli::{Cli, Command, VehicleCommand};
 
 fn main() -> ExitCode {
@@ -23,6 +25,7 @@ fn main() -> ExitCode {
         Command::Plan(args) => plan_command::run(&args),
         Command::Route(args) => route_command::run(&args),
         Command::Vehicle(VehicleCommand::Show(args)) => vehicle_command::show(&args),
+        Command::Adasis(AdasisCommand::Decode(args)) => adasis_command::decode_log(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
