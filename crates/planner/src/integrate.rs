@@ -16,8 +16,14 @@
 //!   regime bounds (`ln_1p`). On pieces with `p / V` or `k V` terms the step is the
 //!   fourth-order Taylor expansion of `u(x)` with analytic derivatives of `d` (the same
 //!   order as RK4, one square root and one division per step), in steps of at most
-//!   [`MAX_STEP_M`]; regimes are decided at the start of each such step.
+//!   [`MAX_STEP_M`]; the regime is decided at the start of each step, and a step that
+//!   leaves it (`d` crossing `min_coasting` or `max`) ends at the crossing, located to first
+//!   order in `u`; the distance to a bound inside a step is the expansion's inverse to third
+//!   order (module `taylor`).
 
+mod taylor;
+
+use self::taylor::taylor_step;
 use crate::deceleration::{PreparedPiece, Retardation};
 use crate::mode::ProfileMode;
 
@@ -107,7 +113,15 @@ pub fn integrate_backward(
                 regime_floor,
             )
         } else {
-            taylor_step(piece, thresholds, road_force_n, u, bound_sq, remaining_m)
+            taylor_step(
+                piece,
+                thresholds,
+                road_force_n,
+                u,
+                u.sqrt(),
+                bound_sq,
+                remaining_m,
+            )
         };
         if let Some(previous) = current {
             if previous != step.mode {
@@ -168,11 +182,53 @@ pub(crate) fn single_step(
     let u = larger(speed_sq, 0.0);
     let piece_index = locate(pieces, u, *piece_hint);
     let piece = &pieces[piece_index];
-    if u >= cap_speed_sq || (!piece.closed_form && length_m > MAX_STEP_M) {
+    if u >= cap_speed_sq {
+        return None;
+    }
+    let end = if piece.closed_form {
+        step_on_piece::<true>(
+            piece,
+            thresholds,
+            road_force_n,
+            u,
+            0.0,
+            length_m,
+            cap_speed_sq,
+        )
+    } else {
+        step_on_piece::<false>(
+            piece,
+            thresholds,
+            road_force_n,
+            u,
+            u.sqrt(),
+            length_m,
+            cap_speed_sq,
+        )
+    }?;
+    *piece_hint = piece_index;
+    Some(end)
+}
+
+/// [`single_step`] on `piece`, which holds `u` (at or above 0, below `cap_speed_sq`);
+/// `speed_mps` is `sqrt(u)` where the piece is not closed-form (unused otherwise).
+/// `CLOSED_FORM` is `piece.closed_form` (a constant, so that a caller looping on one piece
+/// compiles the one branch it takes).
+#[inline(always)]
+pub(crate) fn step_on_piece<const CLOSED_FORM: bool>(
+    piece: &PreparedPiece,
+    thresholds: &Thresholds,
+    road_force_n: f64,
+    u: f64,
+    speed_mps: f64,
+    length_m: f64,
+    cap_speed_sq: f64,
+) -> Option<StretchEnd> {
+    if !CLOSED_FORM && length_m > MAX_STEP_M {
         return None;
     }
     let bound_sq = smaller(piece.upper_speed_sq, cap_speed_sq);
-    if piece.closed_form {
+    if CLOSED_FORM {
         // The commonest case of all, spelt out: free coasting all the way. The same formula
         // as `closed_form_step`'s free regime; the regime's upper bound is checked as
         // `d(u_end) <= d_max` (d grows with u), which needs no division.
@@ -188,7 +244,6 @@ pub(crate) fn single_step(
                 u + 2.0 * deceleration * length_m
             };
             if end_sq <= bound_sq && alpha + beta * end_sq <= thresholds.max_deceleration_mps2 {
-                *piece_hint = piece_index;
                 return Some(StretchEnd {
                     speed_sq: end_sq,
                     mode: piece.mode,
@@ -196,7 +251,7 @@ pub(crate) fn single_step(
             }
         }
     }
-    let step = if piece.closed_form {
+    let step = if CLOSED_FORM {
         closed_form_step(
             piece,
             thresholds,
@@ -207,12 +262,43 @@ pub(crate) fn single_step(
             Regime::Brake,
         )
     } else {
-        taylor_step(piece, thresholds, road_force_n, u, bound_sq, length_m)
+        let first = taylor_step(
+            piece,
+            thresholds,
+            road_force_n,
+            u,
+            speed_mps,
+            bound_sq,
+            length_m,
+        );
+        if first.reached == Reached::Bound
+            && first.speed_sq < bound_sq
+            && first.mode == piece.mode
+            && first.distance_m < length_m
+        {
+            // The step ended at a regime threshold inside the segment: what the general loop
+            // does next, the rest of the stretch from there, which needs no point of its own
+            // if the mode stays the same (across the cap, free and capped regimes alike).
+            let rest = taylor_step(
+                piece,
+                thresholds,
+                road_force_n,
+                first.speed_sq,
+                first.speed_sq.sqrt(),
+                bound_sq,
+                length_m - first.distance_m,
+            );
+            if rest.mode != first.mode {
+                return None;
+            }
+            rest
+        } else {
+            first
+        }
     };
     if step.reached != Reached::End {
         return None;
     }
-    *piece_hint = piece_index;
     Some(StretchEnd {
         speed_sq: step.speed_sq,
         mode: step.mode,
@@ -220,7 +306,20 @@ pub(crate) fn single_step(
 }
 
 /// Index of the piece holding `u`, searched from `hint`.
-fn locate(pieces: &[PreparedPiece], u: f64, hint: usize) -> usize {
+#[inline(always)]
+pub(crate) fn locate(pieces: &[PreparedPiece], u: f64, hint: usize) -> usize {
+    // The usual case along a profile: still on the hinted piece.
+    if let Some(piece) = pieces.get(hint) {
+        if u >= piece.lower_speed_sq && u < piece.upper_speed_sq {
+            return hint;
+        }
+    }
+    locate_from(pieces, u, hint)
+}
+
+/// [`locate`]'s search.
+#[inline(never)]
+fn locate_from(pieces: &[PreparedPiece], u: f64, hint: usize) -> usize {
     let mut index = hint.min(pieces.len() - 1);
     while index + 1 < pieces.len() && u >= pieces[index].upper_speed_sq {
         index += 1;
@@ -279,7 +378,7 @@ fn smaller(a: f64, b: f64) -> f64 {
 
 /// The larger of two numbers neither of which is NaN.
 #[inline(always)]
-fn larger(a: f64, b: f64) -> f64 {
+pub(crate) fn larger(a: f64, b: f64) -> f64 {
     if a > b {
         a
     } else {
@@ -367,91 +466,5 @@ fn closed_form_step(
         mode,
         regime,
         reached: Reached::Bound,
-    }
-}
-
-#[inline(always)]
-fn taylor_step(
-    piece: &PreparedPiece,
-    thresholds: &Thresholds,
-    road_force_n: f64,
-    u: f64,
-    bound_sq: f64,
-    remaining_m: f64,
-) -> Step {
-    // d(u) = m^-1 (F_road + c + q u + p u^-1/2 + k u^1/2); pieces with p or k start above 0 m/s.
-    // 1/V as V / u: the division then runs beside the square root, not after it (both sit
-    // on the loop-carried chain).
-    let inverse_speed_sq = 1.0 / u;
-    let speed_mps = u.sqrt();
-    let inverse_speed = speed_mps * inverse_speed_sq;
-    let inverse_mass = piece.inverse_mass_per_kg;
-    let (q, p, k) = (
-        piece.quadratic_n_s2_per_m2,
-        piece.power_w,
-        piece.linear_n_s_per_m,
-    );
-    let deceleration =
-        (road_force_n + piece.constant_force_n + q * u + p * inverse_speed + k * speed_mps)
-            * inverse_mass;
-    let h = smaller(remaining_m, MAX_STEP_M);
-    let (mode, regime, next_sq) = if deceleration < thresholds.min_coasting_deceleration_mps2 {
-        (
-            ProfileMode::Brake,
-            Regime::Brake,
-            u + 2.0 * thresholds.braking_deceleration_mps2 * h,
-        )
-    } else if deceleration > thresholds.max_deceleration_mps2 {
-        (
-            piece.mode,
-            Regime::Capped,
-            u + 2.0 * thresholds.max_deceleration_mps2 * h,
-        )
-    } else {
-        // f = du/dx = 2 d(u) and its derivatives in u.
-        let w = inverse_speed;
-        let w2 = inverse_speed_sq;
-        let w3 = w2 * w;
-        let w5 = w3 * w2;
-        let w7 = w5 * w2;
-        let f = 2.0 * deceleration;
-        let f1 = 2.0 * inverse_mass * (q + 0.5 * k * w - 0.5 * p * w3);
-        let f2 = 2.0 * inverse_mass * (-0.25 * k * w3 + 0.75 * p * w5);
-        let f3 = 2.0 * inverse_mass * (0.375 * k * w5 - 1.875 * p * w7);
-        let u1 = f;
-        let u2 = f1 * f;
-        let u3 = f2 * f * f + f1 * f1 * f;
-        let u4 = f3 * f * f * f + 4.0 * f2 * f1 * f * f + f1 * f1 * f1 * f;
-        // Multiplications by the constants' reciprocals: a division by 6 or 24 would stay a
-        // division (not exact in binary) on the loop-carried chain.
-        const SIXTH: f64 = 1.0 / 6.0;
-        const TWENTY_FOURTH: f64 = 1.0 / 24.0;
-        let increment = h * (u1 + h * (0.5 * u2 + h * (SIXTH * u3 + TWENTY_FOURTH * h * u4)));
-        (piece.mode, Regime::Free, u + increment)
-    };
-    if next_sq >= bound_sq {
-        // Reaching the bound inside the step: the distance by linear interpolation (the
-        // step is at most MAX_STEP_M, over which d changes little).
-        let fraction = ((bound_sq - u) / (next_sq - u)).clamp(0.0, 1.0);
-        Step {
-            distance_m: h * fraction,
-            speed_sq: bound_sq,
-            mode,
-            regime,
-            reached: Reached::Bound,
-        }
-    } else {
-        let reached = if h >= remaining_m {
-            Reached::End
-        } else {
-            Reached::Step
-        };
-        Step {
-            distance_m: h,
-            speed_sq: next_sq,
-            mode,
-            regime,
-            reached,
-        }
     }
 }

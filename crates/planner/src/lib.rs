@@ -16,6 +16,7 @@ pub mod critical_points;
 pub mod curve_speed;
 pub mod deceleration;
 pub mod envelope;
+mod fast_run;
 pub mod integrate;
 pub mod mode;
 pub mod plan;

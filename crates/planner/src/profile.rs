@@ -14,7 +14,8 @@ use serde::Serialize;
 
 use crate::critical_points::CriticalPoint;
 use crate::deceleration::Retardation;
-use crate::integrate::{integrate_backward, single_step, Thresholds};
+use crate::fast_run::{self, RunInput, RunState};
+use crate::integrate::{integrate_backward, Thresholds};
 use crate::mode::ProfileMode;
 
 /// A point of the profile. Points are in offset order; two points may share an offset
@@ -142,33 +143,39 @@ pub fn backward_pass_into(
     let mut speed_sq = cruise_speed_mps[last] * cruise_speed_mps[last];
     let mut next_critical = critical_points.len();
     pass.push(horizon.length_m(), speed_sq, ProfileMode::Cruise);
-    for index in (0..segments.len()).rev() {
+    let mut index = segments.len();
+    while index > 0 {
+        // Fast paths, most segments of a long horizon of short segments, with no critical
+        // point inside: decelerating already, one step each; or cruising at an envelope
+        // that does not rise upstream (not from the horizon's end, which the general path
+        // takes).
+        if pass.mode_downstream != ProfileMode::Cruise || index < segments.len() {
+            let critical_floor_m = match next_critical {
+                0 => f64::NEG_INFINITY,
+                next => critical_points[next - 1].offset_m,
+            };
+            (index, speed_sq) = pass.fast_run(
+                &RunInput {
+                    boundaries_m,
+                    cruise_speed_mps,
+                    slope_sin_cos,
+                    critical_floor_m,
+                    retardation,
+                    thresholds,
+                },
+                index,
+                speed_sq,
+            );
+            if index == 0 {
+                break;
+            }
+        }
+        index -= 1;
         let start_m = boundaries_m[index];
         let end_m = boundaries_m[index + 1];
         let cap_sq = cruise_speed_mps[index] * cruise_speed_mps[index];
         let [sin_alpha, cos_alpha] = slope_sin_cos[index];
         let road_force_n = retardation.road_force_n(sin_alpha, cos_alpha);
-        // Fast path, most segments of a long horizon of short segments: decelerating
-        // already, no critical point inside, one step.
-        let critical_inside =
-            next_critical > 0 && critical_points[next_critical - 1].offset_m >= start_m;
-        if !critical_inside && speed_sq < cap_sq && pass.mode_downstream != ProfileMode::Cruise {
-            let length_m = end_m - start_m;
-            if let Some(end) = single_step(
-                retardation,
-                thresholds,
-                road_force_n,
-                speed_sq,
-                length_m,
-                cap_sq,
-                &mut pass.piece_hint,
-            ) {
-                speed_sq = end.speed_sq;
-                pass.mode_downstream = end.mode;
-                pass.push(start_m, speed_sq, end.mode);
-                continue;
-            }
-        }
         speed_sq = pass.enter_segment(end_m, speed_sq, cap_sq, index == last);
         let mut position_m = end_m;
         loop {
@@ -243,6 +250,36 @@ struct Pass {
 }
 
 impl Pass {
+    /// The fast path ([`fast_run::run`], or [`fast_run::cruise`] when cruising) from boundary
+    /// `index` (below the horizon's end when cruising) with `speed_sq` there:
+    /// returns the boundary where it stopped and speed^2 there.
+    #[inline(always)]
+    fn fast_run(&mut self, input: &RunInput<'_>, index: usize, speed_sq: f64) -> (usize, f64) {
+        let Some(last) = self.points.last() else {
+            return (index, speed_sq);
+        };
+        let mut state = RunState {
+            index,
+            speed_sq,
+            last_offset_m: last.offset_m,
+            last_speed_mps: last.speed_mps,
+            elapsed_s: self.elapsed_s,
+            braking_m: self.braking_m,
+            piece_hint: self.piece_hint,
+            mode_downstream: self.mode_downstream,
+        };
+        if state.mode_downstream == ProfileMode::Cruise {
+            fast_run::cruise(input, &mut self.points, &mut state);
+        } else {
+            fast_run::run(input, &mut self.points, &mut state);
+        }
+        self.elapsed_s = state.elapsed_s;
+        self.braking_m = state.braking_m;
+        self.piece_hint = state.piece_hint;
+        self.mode_downstream = state.mode_downstream;
+        (state.index, state.speed_sq)
+    }
+
     /// Pushes a point (in reverse order), skipping an exact repeat of the last one, and
     /// adds the stretch from it to the previous point to the running totals.
     #[inline]

@@ -69,6 +69,16 @@ impl ForcePiece {
             + self.linear_n_s_per_m * speed_mps
     }
 
+    /// Whether `other` has the same force law and mass (its speed interval aside).
+    fn same_law(&self, other: &ForcePiece) -> bool {
+        self.effective_mass_kg == other.effective_mass_kg
+            && self.constant_force_n == other.constant_force_n
+            && self.quadratic_n_s2_per_m2 == other.quadratic_n_s2_per_m2
+            && self.power_w == other.power_w
+            && self.linear_n_s_per_m == other.linear_n_s_per_m
+            && self.mode == other.mode
+    }
+
     /// Whether the piece has only constant and V^2 terms (exact closed-form solution).
     pub fn is_closed_form(&self) -> bool {
         self.power_w == 0.0 && self.linear_n_s_per_m == 0.0
@@ -78,6 +88,8 @@ impl ForcePiece {
 /// A [`ForcePiece`] prepared for the integration's inner loop: squared bound, inverse mass.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct PreparedPiece {
+    /// The previous piece's `upper_speed_sq` (minus infinity for the first), m^2/s^2.
+    pub lower_speed_sq: f64,
     /// `upper_speed_mps^2`, m^2/s^2.
     pub upper_speed_sq: f64,
     /// `1 / effective_mass_kg`, 1/kg.
@@ -96,8 +108,53 @@ pub(crate) struct PreparedPiece {
     pub linear_n_s_per_m: f64,
     /// Only constant and V^2 terms.
     pub closed_form: bool,
+    /// The Taylor step's coefficients (pieces with `p / V` or `k V` terms).
+    pub taylor: TaylorCoefficients,
     /// As in [`ForcePiece`].
     pub mode: ProfileMode,
+}
+
+/// `f(u) = du/dx = 2 d(u)` and its first three derivatives in `u = V^2` for a piece
+/// `d(u) = m^-1 (F_road + c + q u + p w + k u w)` with `w = 1/V`, each written as
+/// `constant + V * polynomial(1/u)` (as `w = V / u`), so that once `1/u` (a division) and
+/// `V` (a square root, both from `u` and independent of each other) are known, every
+/// derivative is one multiplication (and addition) away from `V`:
+///
+/// ```text
+/// f    = 2/m (F_road + c + q u) + V  2/m (p + k u) / u
+/// f'   = 2q/m                   + V  (k/m - p/m / u) / u
+/// f''  =                          V  (-k/(2m) + 3p/(2m) / u) / u^2
+/// f''' =                          V  (3k/(4m) - 15p/(4m) / u) / u^3
+/// ```
+///
+/// The Taylor step needs `f''/6` and `f'''/24`: those two are stored divided.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct TaylorCoefficients {
+    /// `2/m`, 1/kg.
+    pub two_inverse_mass: f64,
+    /// `2 q / m`, 1/m.
+    pub f1_constant: f64,
+    /// `k / m` and `-p / m`.
+    pub f1_polynomial: [f64; 2],
+    /// `-k/(12m)` and `3p/(12m)`: `f''/6`.
+    pub f2_sixth_polynomial: [f64; 2],
+    /// `3k/(96m)` and `-15p/(96m)`: `f'''/24`.
+    pub f3_twenty_fourth_polynomial: [f64; 2],
+}
+
+impl TaylorCoefficients {
+    fn of(piece: &ForcePiece) -> Self {
+        let inverse_mass = 1.0 / piece.effective_mass_kg;
+        let k = piece.linear_n_s_per_m * inverse_mass;
+        let p = piece.power_w * inverse_mass;
+        TaylorCoefficients {
+            two_inverse_mass: 2.0 * inverse_mass,
+            f1_constant: 2.0 * piece.quadratic_n_s2_per_m2 * inverse_mass,
+            f1_polynomial: [k, -p],
+            f2_sixth_polynomial: [-0.5 * k / 6.0, 1.5 * p / 6.0],
+            f3_twenty_fourth_polynomial: [0.75 * k / 24.0, -3.75 * p / 24.0],
+        }
+    }
 }
 
 /// A vehicle's retarding-force characteristic with the pedal released: pieces ordered by
@@ -121,9 +178,24 @@ impl Retardation {
         if let Some(last) = pieces.last_mut() {
             last.upper_speed_mps = f64::INFINITY;
         }
-        let prepared = pieces
+        // Adjacent pieces with the same law (the breakpoints of every gear cut the speed
+        // range, most of them inside another gear's interval) are one piece for the
+        // integration: every piece bound sends a step through the general loop.
+        let mut merged: Vec<ForcePiece> = Vec::with_capacity(pieces.len());
+        for piece in &pieces {
+            match merged.last_mut() {
+                Some(last) if last.same_law(piece) => last.upper_speed_mps = piece.upper_speed_mps,
+                _ => merged.push(*piece),
+            }
+        }
+        let prepared = merged
             .iter()
-            .map(|piece| PreparedPiece {
+            .enumerate()
+            .map(|(index, piece)| PreparedPiece {
+                lower_speed_sq: match index {
+                    0 => f64::NEG_INFINITY,
+                    _ => merged[index - 1].upper_speed_mps * merged[index - 1].upper_speed_mps,
+                },
                 upper_speed_sq: piece.upper_speed_mps * piece.upper_speed_mps,
                 inverse_mass_per_kg: 1.0 / piece.effective_mass_kg,
                 constant_force_n: piece.constant_force_n,
@@ -133,6 +205,7 @@ impl Retardation {
                 power_w: piece.power_w,
                 linear_n_s_per_m: piece.linear_n_s_per_m,
                 closed_form: piece.is_closed_form(),
+                taylor: TaylorCoefficients::of(piece),
                 mode: piece.mode,
             })
             .collect();

@@ -1,0 +1,220 @@
+//! The backward pass's fast path: runs of consecutive segments upstream, each integrated
+//! in one step ([`crate::integrate::single_step`]'s arithmetic, on the piece found once per
+//! run instead of once per segment), with the pass's running totals in registers.
+//!
+//! Along a long horizon of short segments nearly every segment is such a step; a run stops
+//! at the first segment that holds a critical point, reaches the envelope, or needs the
+//! general integration (a regime or piece bound inside it, or a step longer than
+//! [`crate::integrate::MAX_STEP_M`] on a piece without closed form). The points written and
+//! the totals are exactly those of the general path.
+
+use crate::deceleration::{PreparedPiece, Retardation};
+use crate::integrate::{larger, locate, step_on_piece, Thresholds};
+use crate::mode::ProfileMode;
+use crate::profile::ProfilePoint;
+
+/// What a run reads.
+pub(crate) struct RunInput<'a> {
+    /// Segment boundaries, m (one more than segments).
+    pub boundaries_m: &'a [f64],
+    /// Envelope per segment, m/s.
+    pub cruise_speed_mps: &'a [f64],
+    /// Slope sine and cosine per segment.
+    pub slope_sin_cos: &'a [[f64; 2]],
+    /// Offset of the next critical point upstream (minus infinity if none), m: the run
+    /// stops at the segment that holds it.
+    pub critical_floor_m: f64,
+    /// The vehicle's retarding characteristic.
+    pub retardation: &'a Retardation,
+    /// Deceleration limits.
+    pub thresholds: &'a Thresholds,
+}
+
+/// The pass's state at a boundary, carried through a run.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct RunState {
+    /// Boundary reached: the segments from this index on are done.
+    pub index: usize,
+    /// Speed^2 at that boundary, m^2/s^2.
+    pub speed_sq: f64,
+    /// Offset and speed of the last point written, m and m/s.
+    pub last_offset_m: f64,
+    /// See `last_offset_m`.
+    pub last_speed_mps: f64,
+    /// Time to drive the profile from here to the end, s.
+    pub elapsed_s: f64,
+    /// Length of brake stretches from here to the end, m.
+    pub braking_m: f64,
+    /// Retardation piece used last.
+    pub piece_hint: usize,
+    /// Mode of the stretch just downstream.
+    pub mode_downstream: ProfileMode,
+}
+
+/// Advances `state` upstream over as many segments as the fast path covers, writing one
+/// point per segment (in reverse order) into `points`.
+#[inline(always)]
+pub(crate) fn run(input: &RunInput<'_>, points: &mut Vec<ProfilePoint>, state: &mut RunState) {
+    let pieces = input.retardation.prepared();
+    let mut s = *state;
+    while s.index > 0 {
+        let u = larger(s.speed_sq, 0.0);
+        let piece_index = locate(pieces, u, s.piece_hint);
+        let piece = pieces[piece_index];
+        if !(u >= piece.lower_speed_sq && u < piece.upper_speed_sq) {
+            // Not reached (`locate` finds the piece holding u); leaves it to the general path.
+            break;
+        }
+        let on_piece = if piece.closed_form {
+            run_on_piece::<true>(input, points, &mut s, &piece, piece_index)
+        } else {
+            run_on_piece::<false>(input, points, &mut s, &piece, piece_index)
+        };
+        if !on_piece {
+            break;
+        }
+    }
+    *state = s;
+}
+
+/// Advances `state` (cruising, at a boundary below the horizon's end) upstream while the
+/// envelope does not rise and no critical point is inside: what the general path does
+/// there, the profile at the envelope (a step where it rises downstream), no totals.
+#[inline(always)]
+pub(crate) fn cruise(input: &RunInput<'_>, points: &mut Vec<ProfilePoint>, state: &mut RunState) {
+    let mut s = *state;
+    while s.index > 0 {
+        let segment = s.index - 1;
+        let start_m = input.boundaries_m[segment];
+        let cap_mps = input.cruise_speed_mps[segment];
+        let cap_sq = cap_mps * cap_mps;
+        // (Not `<`: a NaN must stop the run too.)
+        let at_envelope = s.speed_sq >= cap_sq;
+        if input.critical_floor_m >= start_m || !at_envelope {
+            break;
+        }
+        if s.speed_sq > cap_sq {
+            // The envelope steps up going forwards: the car arrives at this segment's cruise.
+            let end_m = input.boundaries_m[s.index];
+            push_cruise(points, &mut s, end_m, cap_sq);
+        }
+        s.speed_sq = cap_sq;
+        push_cruise(points, &mut s, start_m, cap_sq);
+        s.index = segment;
+    }
+    *state = s;
+}
+
+/// `Pass::push` of a cruise point (no totals), with the last point in registers.
+#[inline(always)]
+fn push_cruise(points: &mut Vec<ProfilePoint>, s: &mut RunState, offset_m: f64, speed_sq: f64) {
+    let speed_mps = larger(speed_sq, 0.0).sqrt();
+    if s.last_offset_m == offset_m && s.last_speed_mps == speed_mps {
+        return;
+    }
+    if points.len() == points.capacity() {
+        points.reserve_exact(points.capacity() / 32 + 64);
+    }
+    points.push(ProfilePoint {
+        offset_m,
+        speed_mps,
+        mode: ProfileMode::Cruise,
+    });
+    s.last_offset_m = offset_m;
+    s.last_speed_mps = speed_mps;
+}
+
+/// The run's segments on `piece` (`CLOSED_FORM` is `piece.closed_form`): true if it stopped
+/// because u left the piece, false if the segment needs the general path.
+#[inline(always)]
+fn run_on_piece<const CLOSED_FORM: bool>(
+    input: &RunInput<'_>,
+    points: &mut Vec<ProfilePoint>,
+    state: &mut RunState,
+    piece: &PreparedPiece,
+    piece_index: usize,
+) -> bool {
+    let mut s = *state;
+    // sqrt(u) of the current boundary: computed once, then the point's speed.
+    let mut speed_mps = larger(s.speed_sq, 0.0).sqrt();
+    let left_piece = loop {
+        if s.index == 0 {
+            break false;
+        }
+        let segment = s.index - 1;
+        let start_m = input.boundaries_m[segment];
+        let end_m = input.boundaries_m[s.index];
+        let cap_mps = input.cruise_speed_mps[segment];
+        let cap_sq = cap_mps * cap_mps;
+        // On pieces without closed form u > 0 (checked: they start above 0 m/s, and a
+        // Taylor step only raises u), so u is speed_sq itself, one operation less on the
+        // loop-carried chain.
+        let u = if CLOSED_FORM {
+            larger(s.speed_sq, 0.0)
+        } else {
+            s.speed_sq
+        };
+        // (Not `u <= 0`: a NaN must stop the run too.)
+        let positive = u > 0.0;
+        if input.critical_floor_m >= start_m
+            || s.speed_sq >= cap_sq
+            || u >= cap_sq
+            || (!CLOSED_FORM && !positive)
+        {
+            break false;
+        }
+        if !(u >= piece.lower_speed_sq && u < piece.upper_speed_sq) {
+            break true;
+        }
+        let [sin_alpha, cos_alpha] = input.slope_sin_cos[segment];
+        let road_force_n = input.retardation.road_force_n(sin_alpha, cos_alpha);
+        let Some(end) = step_on_piece::<CLOSED_FORM>(
+            piece,
+            input.thresholds,
+            road_force_n,
+            u,
+            speed_mps,
+            end_m - start_m,
+            cap_sq,
+        ) else {
+            break false;
+        };
+        s.piece_hint = piece_index;
+        s.index = segment;
+        s.speed_sq = end.speed_sq;
+        s.mode_downstream = end.mode;
+        // `Pass::push`, with the last point and the totals in registers.
+        speed_mps = if CLOSED_FORM {
+            larger(end.speed_sq, 0.0)
+        } else {
+            end.speed_sq
+        }
+        .sqrt();
+        if s.last_offset_m == start_m && s.last_speed_mps == speed_mps {
+            continue;
+        }
+        if end.mode != ProfileMode::Cruise {
+            let length_m = s.last_offset_m - start_m;
+            let mean_speed_mps = 0.5 * (speed_mps + s.last_speed_mps);
+            if length_m > 0.0 && mean_speed_mps > 0.0 {
+                s.elapsed_s += length_m / mean_speed_mps;
+            }
+            if end.mode == ProfileMode::Brake {
+                s.braking_m += length_m;
+            }
+        }
+        if points.len() == points.capacity() {
+            // As `Pass::push`: grow by a thirty-second.
+            points.reserve_exact(points.capacity() / 32 + 64);
+        }
+        points.push(ProfilePoint {
+            offset_m: start_m,
+            speed_mps,
+            mode: end.mode,
+        });
+        s.last_offset_m = start_m;
+        s.last_speed_mps = speed_mps;
+    };
+    *state = s;
+    left_piece
+}

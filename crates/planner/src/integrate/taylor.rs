@@ -1,0 +1,276 @@
+//! The fourth-order Taylor step on pieces whose force has `p / V` or `k V` terms (no
+//! closed form): power-limited regeneration, engine drag rising with speed.
+//!
+//! One step from `u = V^2` over at most [`MAX_STEP_M`], in the regime decided at its start
+//! (brake, free, capped), ending early where it reaches the piece's or the cap's bound or
+//! leaves its regime. Truncation error per step: the expansion's next term,
+//! `h^5 u^(5) / 120`; measured against RK4 with 1 mm steps in
+//! `tests/profile_oracles.rs` (under 1e-6 km/h after 1.3 km).
+
+use super::{smaller, Reached, Regime, Step, Thresholds, MAX_STEP_M};
+use crate::deceleration::PreparedPiece;
+use crate::mode::ProfileMode;
+
+/// The step from `u` (with `speed_mps = sqrt(u)`) over at most `remaining_m`, never past
+/// `bound_sq`.
+#[inline(always)]
+pub(super) fn taylor_step(
+    piece: &PreparedPiece,
+    thresholds: &Thresholds,
+    road_force_n: f64,
+    u: f64,
+    speed_mps: f64,
+    bound_sq: f64,
+    remaining_m: f64,
+) -> Step {
+    // d(u) = m^-1 (F_road + c + q u + p w + k u w), w = u^-1/2; pieces with p or k start
+    // above 0 m/s. `speed_mps` is sqrt(u), from the caller (the pass has it from the point
+    // it wrote). The loop-carried chain is u -> sqrt u (1/u beside it) -> one multiply-add
+    // per derivative (`TaylorCoefficients`) -> the step, summed as a tree rather than by
+    // Horner's rule: everything that needs only u, 1/u and h runs beside the square root.
+    let t = &piece.taylor;
+    let inverse_u = 1.0 / u;
+    let y = inverse_u;
+    let h = smaller(remaining_m, MAX_STEP_M);
+    let two_min = 2.0 * thresholds.min_coasting_deceleration_mps2;
+    let brake_sq = u + 2.0 * thresholds.braking_deceleration_mps2 * h;
+    // f = du/dx = 2 d(u), and f' = df/du.
+    let f_constant = t.two_inverse_mass
+        * (road_force_n + piece.constant_force_n + piece.quadratic_n_s2_per_m2 * u);
+    let f_per_speed = t.two_inverse_mass * (piece.power_w + piece.linear_n_s_per_m * u) * inverse_u;
+    let f = f_constant + speed_mps * f_per_speed;
+    let f1_per_speed = y * (t.f1_polynomial[0] + t.f1_polynomial[1] * y);
+    let f1 = t.f1_constant + speed_mps * f1_per_speed;
+    let two_max = 2.0 * thresholds.max_deceleration_mps2;
+    let capped_sq = u + two_max * h;
+    let mut regime = if f < two_min {
+        Regime::Brake
+    } else if f > two_max {
+        Regime::Capped
+    } else {
+        Regime::Free
+    };
+    // A step that leaves its regime (f crossing 2 d_min or 2 d_max, estimated to first order
+    // in u from f') ends where it does, at the u where f reaches the threshold to first
+    // order; a crossing within 1e-9 of the step from its start switches the regime for the
+    // whole step instead, which bounds the steps at one threshold to a few. The brake
+    // threshold matters most (the net deceleration jumps there); the cap's crossing only
+    // keeps the step's error of the same order as elsewhere.
+    let crossing_sq = |threshold: f64| u + (threshold - f) / f1;
+    let mut threshold_sq = f64::INFINITY;
+    match regime {
+        Regime::Brake if f1 > 0.0 && f + f1 * (brake_sq - u) >= two_min => {
+            let at_sq = crossing_sq(two_min);
+            if at_sq - u > 1e-9 * (brake_sq - u) {
+                threshold_sq = at_sq;
+            } else {
+                regime = Regime::Free;
+            }
+        }
+        Regime::Capped if f1 < 0.0 && f + f1 * (capped_sq - u) <= two_max => {
+            let at_sq = crossing_sq(two_max);
+            if at_sq - u > 1e-9 * (capped_sq - u) {
+                threshold_sq = at_sq;
+            } else {
+                regime = Regime::Free;
+            }
+        }
+        _ => {}
+    }
+    // The fourth-order Taylor expansion of u(x + h) (derivatives of f in u marked '),
+    //   h f + h^2/2 f' f + h^3/6 (f'' f^2 + f'^2 f) + h^4/24 (f''' f^3 + 4 f'' f' f^2 + f'^3 f),
+    // with a = h f': h f (1 + a/2 + a^2 (1/6 + a/24) + h^2 f''/6 f (1 + a) + h^3 f'''/24 f^2).
+    let h2 = h * h;
+    let a = h * t.f1_constant + speed_mps * (h * f1_per_speed);
+    let h2_f2_sixth =
+        speed_mps * (h2 * (y * y) * (t.f2_sixth_polynomial[0] + t.f2_sixth_polynomial[1] * y));
+    let hf = h * f;
+    let mut next_sq = match regime {
+        Regime::Brake => brake_sq,
+        Regime::Capped => capped_sq,
+        Regime::Free => {
+            let h3_f3_twenty_fourth = speed_mps
+                * (h2
+                    * h
+                    * (y * y * y)
+                    * (t.f3_twenty_fourth_polynomial[0] + t.f3_twenty_fourth_polynomial[1] * y));
+            // Multiplications by the constants' reciprocals: a division by 6 or 24 would stay
+            // a division (not exact in binary) on the loop-carried chain.
+            const SIXTH: f64 = 1.0 / 6.0;
+            const TWENTY_FOURTH: f64 = 1.0 / 24.0;
+            let first = hf * (0.5 * a);
+            let in_a = (hf * (SIXTH + TWENTY_FOURTH * a)) * (a * a);
+            let in_f2 = (hf * (h2_f2_sixth * f)) * (1.0 + a);
+            let in_f3 = hf * (h3_f3_twenty_fourth * (f * f));
+            (u + hf) + (first + (in_a + (in_f2 + in_f3)))
+        }
+    };
+    if regime == Regime::Free {
+        // (A step switched to the free law here has f' of the sign that cannot take it back.)
+        let end_f = f + f1 * (next_sq - u);
+        if f1 < 0.0 && end_f < two_min {
+            let at_sq = crossing_sq(two_min);
+            if at_sq - u > 1e-9 * (next_sq - u) {
+                threshold_sq = at_sq;
+            } else {
+                regime = Regime::Brake;
+                next_sq = brake_sq;
+            }
+        } else if f1 > 0.0 && end_f > two_max {
+            let at_sq = crossing_sq(two_max);
+            if at_sq - u > 1e-9 * (next_sq - u) {
+                threshold_sq = at_sq;
+            } else {
+                regime = Regime::Capped;
+                next_sq = capped_sq;
+            }
+        }
+    }
+    let mode = match regime {
+        Regime::Brake => ProfileMode::Brake,
+        Regime::Free | Regime::Capped => piece.mode,
+    };
+    let stop_sq = smaller(bound_sq, threshold_sq);
+    if next_sq >= stop_sq {
+        // Reaching the bound inside the step, at the fraction r of the step: exact for the
+        // constant rates; for the free law the expansion's inverse to third order, from
+        // u(x) - u = f x + f' f x^2/2 + (f'' f + f'^2) f x^3/6 with rho = (bound - u) / (h f):
+        //   r = rho (1 - a rho / 2 + (a^2 / 3 - h^2 f''/6 f) rho^2).
+        let fraction = match regime {
+            Regime::Free => {
+                let rho = (stop_sq - u) / hf;
+                rho * (1.0 - 0.5 * a * rho + (a * a * (1.0 / 3.0) - h2_f2_sixth * f) * (rho * rho))
+            }
+            Regime::Brake | Regime::Capped => (stop_sq - u) / (next_sq - u),
+        }
+        .clamp(0.0, 1.0);
+        Step {
+            distance_m: h * fraction,
+            speed_sq: stop_sq,
+            mode,
+            regime,
+            reached: Reached::Bound,
+        }
+    } else {
+        let reached = if h >= remaining_m {
+            Reached::End
+        } else {
+            Reached::Step
+        };
+        Step {
+            distance_m: h,
+            speed_sq: next_sq,
+            mode,
+            regime,
+            reached,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use rtdas_horizon::units::STANDARD_GRAVITY_MPS2;
+    use rtdas_vehicle::Vehicle;
+
+    use crate::deceleration::DecelerationModelKind;
+    use crate::integrate::{integrate_backward, Thresholds};
+    use crate::mode::ProfileMode;
+
+    /// Backward RK4 in V with 1 mm steps of `dV/dx = d_net(V) / V` from the vehicle's
+    /// physics directly: braking at `braking` where coasting in gear decelerates less than
+    /// `min`, else coasting capped at `max`.
+    fn rk4_speed(
+        vehicle: &Vehicle,
+        road_n: f64,
+        thresholds: &Thresholds,
+        start_mps: f64,
+        length_m: f64,
+    ) -> f64 {
+        let drag = vehicle.air_drag_constant();
+        let net = |v: f64| {
+            let (force_n, mass_kg) = match vehicle.engine_braking(v) {
+                Some(braking) => (braking.force_n + drag * v * v, braking.effective_mass_kg),
+                None => (drag * v * v, vehicle.effective_mass_kg()),
+            };
+            let coasting = (road_n + force_n) / mass_kg;
+            if coasting < thresholds.min_coasting_deceleration_mps2 {
+                thresholds.braking_deceleration_mps2
+            } else {
+                coasting.min(thresholds.max_deceleration_mps2)
+            }
+        };
+        let slope = |v: f64| net(v) / v;
+        let steps = (length_m / 0.001).round() as usize;
+        let h = length_m / steps as f64;
+        let mut v = start_mps;
+        for _ in 0..steps {
+            let k1 = slope(v);
+            let k2 = slope(v + 0.5 * h * k1);
+            let k3 = slope(v + 0.5 * h * k2);
+            let k4 = slope(v + h * k3);
+            v += h / 6.0 * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+        }
+        v
+    }
+
+    /// A 3.5 % descent in gear: braking at 15 m/s (coasting too weak), coasting once drag and
+    /// engine friction, rising with speed, pass the brake threshold. The Taylor steps end at
+    /// the threshold, so the profile follows RK4 across the switch.
+    #[test]
+    fn in_gear_descent_switches_from_brake_to_coast_where_rk4_does() {
+        let vehicle = Vehicle::from_toml_str(include_str!("../../../../vehicles/ice-compact.toml"))
+            .expect("vehicles/ice-compact.toml");
+        let retardation = DecelerationModelKind::InGearCoasting
+            .retardation(&vehicle)
+            .expect("in-gear model");
+        let thresholds = Thresholds {
+            min_coasting_deceleration_mps2: 0.05,
+            braking_deceleration_mps2: 1.2,
+            max_deceleration_mps2: 1.5,
+        };
+        let angle = (-0.035_f64).atan();
+        let road_n = vehicle.body.mass_kg
+            * STANDARD_GRAVITY_MPS2
+            * (vehicle.body.rolling_resistance_coefficient * angle.cos() + angle.sin());
+        assert_eq!(road_n, retardation.road_force_n(angle.sin(), angle.cos()));
+        let start_mps = 15.0;
+        let mut worst_kmh = 0.0_f64;
+        let mut modes = Vec::new();
+        for length_m in [20.0, 60.0, 100.0, 140.0, 180.0, 220.0, 300.0, 400.0] {
+            let mut hint = 0;
+            let mut transitions = Vec::new();
+            let end = integrate_backward(
+                &retardation,
+                &thresholds,
+                road_n,
+                start_mps * start_mps,
+                length_m,
+                60.0 * 60.0,
+                &mut hint,
+                &mut |distance_m: f64, _speed_sq: f64, mode: ProfileMode| {
+                    transitions.push((distance_m, mode))
+                },
+            );
+            let got_mps = end.speed_sq.sqrt();
+            let expected_mps = rk4_speed(&vehicle, road_n, &thresholds, start_mps, length_m);
+            let error_kmh = (got_mps - expected_mps).abs() * 3.6;
+            assert!(
+                error_kmh < 1e-3,
+                "after {length_m} m: {got_mps} m/s vs RK4 {expected_mps} m/s"
+            );
+            worst_kmh = worst_kmh.max(error_kmh);
+            modes.push((end.mode, transitions));
+        }
+        eprintln!(
+            "in-gear brake-to-coast switch: largest difference from RK4 {worst_kmh:.2e} km/h"
+        );
+        // The test's point: the first stretch brakes, the longest ones end coasting, with
+        // the switch inside them.
+        assert_eq!(modes[0].0, ProfileMode::Brake);
+        let (last_mode, last_transitions) = &modes[modes.len() - 1];
+        assert_eq!(*last_mode, ProfileMode::Coast);
+        assert!(last_transitions
+            .iter()
+            .any(|&(_, downstream)| downstream == ProfileMode::Brake));
+    }
+}
