@@ -6,7 +6,9 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use rtdas_planner::{CoastMode, RegenModel};
 
 use crate::adasis_command::AdasisCommand;
+use crate::cycle_command::CycleArgs;
 use crate::horizon_source::MapArgs;
+use crate::simulate_command::SimulateArgs;
 
 /// rtdas: Real-Time Driver Advisory System for fuel economy.
 ///
@@ -35,6 +37,14 @@ pub enum Command {
     /// Inspect vehicle files.
     #[command(subcommand)]
     Vehicle(VehicleCommand),
+    /// Drive a vehicle over a time-based cycle (rtdas's simulation or FASTSim's conventions).
+    ///
+    /// Example: rtdas cycle --cycle data/cycles/udds.csv --vehicle vehicles/fastsim-2012-ford-fusion.toml --conventions fastsim --format json
+    Cycle(CycleArgs),
+    /// Simulate the baseline driver on a horizon or route, with --compare also in RTDAS mode.
+    ///
+    /// Example: rtdas simulate --route andorra-la-vella--pas-de-la-casa --vehicle vehicles/ice-compact.toml --compare
+    Simulate(SimulateArgs),
     /// ADASIS v2 over CAN: decode candump logs.
     #[command(subcommand)]
     Adasis(AdasisCommand),

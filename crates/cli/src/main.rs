@@ -2,6 +2,7 @@
 
 mod adasis_command;
 mod cli;
+mod cycle_command;
 mod geojson;
 mod horizon_source;
 mod load;
@@ -9,6 +10,7 @@ mod plan_command;
 mod plot_profile;
 mod plot_vehicle;
 mod route_command;
+mod simulate_command;
 mod table;
 mod vehicle_command;
 
@@ -25,6 +27,8 @@ fn main() -> ExitCode {
         Command::Plan(args) => plan_command::run(&args),
         Command::Route(args) => route_command::run(&args),
         Command::Vehicle(VehicleCommand::Show(args)) => vehicle_command::show(&args),
+        Command::Cycle(args) => cycle_command::run(&args),
+        Command::Simulate(args) => simulate_command::run(&args),
         Command::Adasis(AdasisCommand::Decode(args)) => adasis_command::decode_log(&args),
     };
     match result {

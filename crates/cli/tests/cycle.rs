@@ -1,0 +1,227 @@
+//! `rtdas cycle` end to end: FASTSim parity of the 2012 Ford Fusion on UDDS and HWFET
+//! through the binary, the rtdas simulation's output, and the errors a person sees.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+fn rtdas(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_rtdas"))
+        .args(args)
+        .current_dir(repo())
+        .output()
+        .expect("run rtdas")
+}
+
+fn json_of(args: &[&str]) -> serde_json::Value {
+    let output = rtdas(args);
+    assert!(
+        output.status.success(),
+        "rtdas {args:?} failed: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    serde_json::from_slice(&output.stdout).expect("JSON")
+}
+
+fn stderr_of_failure(args: &[&str]) -> String {
+    let output = rtdas(args);
+    assert!(!output.status.success(), "rtdas {args:?} succeeded");
+    String::from_utf8(output.stderr).expect("utf-8")
+}
+
+fn figure(document: &serde_json::Value, key: &str) -> f64 {
+    document[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("no number {key} in {document}"))
+}
+
+/// `check` helper: `measured` within 0.1 % of FASTSim's `expected`.
+fn check(cycle: &str, key: &str, measured: f64, expected: f64) {
+    let relative = (measured - expected).abs() / expected.abs();
+    assert!(
+        relative <= 1e-3,
+        "{cycle} {key}: rtdas {measured}, FASTSim {expected} ({:.4} %)",
+        relative * 100.0
+    );
+}
+
+#[test]
+fn fastsim_parity_through_the_binary() {
+    // shared/reference/fastsim-parity.md, measured with fastsim 3.1.0 (J and m).
+    let cases = [
+        (
+            "udds",
+            [
+                11990.433, 26.29193e6, 5.2831e6, -2.6466e6, 1.28394e6, 1.35249e6,
+            ],
+        ),
+        (
+            "hwfet",
+            [
+                16506.817, 26.48765e6, 6.8232e6, -0.7888e6, 4.17243e6, 1.86192e6,
+            ],
+        ),
+    ];
+    let keys = [
+        "distance_m",
+        "fuel_j",
+        "positive_wheel_energy_j",
+        "negative_wheel_energy_j",
+        "drag_energy_j",
+        "rolling_energy_j",
+    ];
+    for (cycle, expected) in cases {
+        let path = format!("data/cycles/{cycle}.csv");
+        let document = json_of(&[
+            "cycle",
+            "--cycle",
+            &path,
+            "--vehicle",
+            "vehicles/fastsim-2012-ford-fusion.toml",
+            "--conventions",
+            "fastsim",
+            "--format",
+            "json",
+        ]);
+        assert_eq!(document["conventions"], "fastsim");
+        for (key, expected) in keys.iter().zip(expected) {
+            check(cycle, key, figure(&document, key), expected);
+        }
+    }
+}
+
+#[test]
+fn the_rtdas_simulation_replays_the_cycle() {
+    let document = json_of(&[
+        "cycle",
+        "--cycle",
+        "data/cycles/udds.csv",
+        "--vehicle",
+        "vehicles/ice-compact.toml",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(document["conventions"], "rtdas");
+    let cycle_distance_m = figure(&document, "cycle_distance_m");
+    // The PID driver keeps the trace: the same distance within 0.5 %, the same time.
+    assert!(
+        (figure(&document, "distance_m") / cycle_distance_m - 1.0).abs() < 5e-3,
+        "{document}"
+    );
+    assert!(
+        (figure(&document, "time_s") - figure(&document, "cycle_duration_s")).abs() < 0.1 + 1e-9
+    );
+    // Real-engine behaviour shows: idling at the stops, fuel cut-off on overrun.
+    assert!(figure(&document, "idle_time_s") > 200.0, "{document}");
+    assert!(figure(&document, "fuel_cut_time_s") > 60.0, "{document}");
+    assert!(figure(&document, "fuel_j") > 0.0);
+}
+
+#[test]
+fn table_output_lists_the_figures() {
+    let output = rtdas(&[
+        "cycle",
+        "--cycle",
+        "data/cycles/hwfet.csv",
+        "--vehicle",
+        "vehicles/fastsim-2012-ford-fusion.toml",
+        "--conventions",
+        "fastsim",
+    ]);
+    assert!(output.status.success());
+    let text = String::from_utf8(output.stdout).expect("utf-8");
+    for key in [
+        "fuel_j",
+        "distance_m",
+        "positive_wheel_energy_j",
+        "drag_energy_j",
+        "fuel_l_per_100km",
+    ] {
+        assert!(
+            text.lines().any(|line| line.starts_with(key)),
+            "{key} missing in\n{text}"
+        );
+    }
+}
+
+#[test]
+fn errors_name_the_file_line_and_value() {
+    let dir = std::env::temp_dir().join(format!("rtdas-cycle-test-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("temp dir");
+    let bad = dir.join("bad.csv");
+    std::fs::write(&bad, "cycSecs,cycMps\n0,0\n1,x\n").expect("write");
+    let bad_path = bad.to_str().expect("utf-8 path");
+    let cases: [(&[&str], &[&str]); 5] = [
+        (
+            &[
+                "cycle",
+                "--cycle",
+                "data/cycles/udds.csv",
+                "--vehicle",
+                "vehicles/hybrid-thesis.toml",
+            ],
+            &[
+                "hybrid-thesis.toml",
+                "parallel hybrid",
+                "only the conventional powertrain",
+            ],
+        ),
+        (
+            &[
+                "cycle",
+                "--cycle",
+                "data/cycles/udds.csv",
+                "--vehicle",
+                "vehicles/ice-compact.toml",
+                "--time-step-s",
+                "0",
+            ],
+            &["time_step_s = 0", "(0, 2]"],
+        ),
+        (
+            &[
+                "cycle",
+                "--cycle",
+                bad_path,
+                "--vehicle",
+                "vehicles/ice-compact.toml",
+            ],
+            &["bad.csv", "line 3", "cycMps", "\"x\"", "not a number"],
+        ),
+        (
+            &[
+                "cycle",
+                "--cycle",
+                "data/cycles/udds.csv",
+                "--vehicle",
+                "vehicles/ice-compact.toml",
+                "--conventions",
+                "fastsim",
+            ],
+            &["ice-compact.toml", "power_fraction"],
+        ),
+        (
+            &[
+                "cycle",
+                "--cycle",
+                "no/such.csv",
+                "--vehicle",
+                "vehicles/ice-compact.toml",
+            ],
+            &["cannot read cycle file no/such.csv"],
+        ),
+    ];
+    for (args, expected) in cases {
+        let stderr = stderr_of_failure(args);
+        for text in expected {
+            assert!(
+                stderr.contains(text),
+                "{args:?}: {text:?} missing in {stderr}"
+            );
+        }
+    }
+    let _ = std::fs::remove_dir_all(&dir);
+}

@@ -1,0 +1,69 @@
+//! Simulated steps per second: the ICE model driven over UDDS by the PID driver (time-based
+//! replay), at 0.1 s and 1 s steps, and the FASTSim-conventions pass for comparison.
+//!
+//! `cargo bench -p rtdas-simulator --bench step`; criterion reports elements (steps) per
+//! second.
+
+#![allow(missing_docs)] // criterion's macros generate undocumented items
+
+use std::hint::black_box;
+use std::path::PathBuf;
+
+use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use rtdas_simulator::{
+    cycle_horizon, CycleReplay, FastSimVehicle, PidDriver, PidGains, Road, Simulation,
+    SimulationSettings, TimeCycle,
+};
+use rtdas_vehicle::Vehicle;
+
+fn repo_file(relative: &str) -> String {
+    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../..")
+        .join(relative);
+    std::fs::read_to_string(&path).unwrap_or_else(|error| panic!("{}: {error}", path.display()))
+}
+
+fn bench_steps(c: &mut Criterion) {
+    let (cycle, _) = TimeCycle::from_csv_str(&repo_file("data/cycles/udds.csv")).expect("udds");
+    let horizon = cycle_horizon(&cycle, 1000.0).expect("road");
+    let mut group = c.benchmark_group("ice_udds_replay");
+    for (vehicle_name, dt) in [
+        ("ice-compact", 0.1),
+        ("ice-compact", 1.0),
+        ("fastsim-2012-ford-fusion", 1.0),
+    ] {
+        let vehicle = Vehicle::from_toml_str(&repo_file(&format!("vehicles/{vehicle_name}.toml")))
+            .expect("vehicle");
+        let settings = SimulationSettings {
+            time_step_s: dt,
+            ..SimulationSettings::default()
+        };
+        let steps = (cycle.duration_s() / dt).round() as u64;
+        group.throughput(Throughput::Elements(steps));
+        group.bench_function(format!("{vehicle_name}/dt_{dt}_s"), |b| {
+            b.iter(|| {
+                let driver = PidDriver::new(CycleReplay::new(&cycle), PidGains::default());
+                let mut simulation =
+                    Simulation::new(&vehicle, Road::new(&horizon), driver, settings)
+                        .expect("settings");
+                for _ in 0..steps {
+                    black_box(simulation.step());
+                }
+                black_box(simulation.report())
+            })
+        });
+    }
+    group.finish();
+    let fusion = Vehicle::from_toml_str(&repo_file("vehicles/fastsim-2012-ford-fusion.toml"))
+        .expect("vehicle");
+    let fastsim = FastSimVehicle::new(&fusion).expect("power fraction");
+    let mut group = c.benchmark_group("fastsim_conventions");
+    group.throughput(Throughput::Elements(cycle.len() as u64 - 1));
+    group.bench_function("fusion/udds", |b| {
+        b.iter(|| black_box(fastsim.run(black_box(&cycle))))
+    });
+    group.finish();
+}
+
+criterion_group!(benches, bench_steps);
+criterion_main!(benches);

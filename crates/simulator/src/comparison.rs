@@ -1,0 +1,301 @@
+//! With and without the advice (seed ch. 6): the same baseline driver on the same road,
+//! once alone and once in RTDAS mode, with the fuel and time of each trip and, per release
+//! point, the fuel saved and the seconds lost between the release point and its critical
+//! point.
+
+use rtdas_horizon::Horizon;
+use rtdas_planner::style::DriverStyle;
+use rtdas_planner::{CoastMode, DecelerationModelKind, PlanError, Planner, RegenModel};
+use rtdas_vehicle::Vehicle;
+use serde::Serialize;
+use thiserror::Error;
+
+use crate::advisor::PlanAdvisor;
+use crate::baseline::{human_trace, HumanDriverSettings};
+use crate::distance_trace::TraceError;
+use crate::driver::{Driver, PidDriver, PidGains};
+use crate::road::Road;
+use crate::rtdas_driver::{RtdasDriver, RtdasSettings};
+use crate::simulation::{SettingsError, Simulation, SimulationSettings};
+use crate::speed_target::{StopSettings, TraceFollower};
+use crate::totals::SimulationReport;
+
+/// Why a comparison could not be run.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum ComparisonError {
+    /// The planner could not be set up.
+    #[error(transparent)]
+    Plan(#[from] PlanError),
+    /// The baseline trace could not be built.
+    #[error("baseline trace: {0}")]
+    Trace(#[from] TraceError),
+    /// The simulation could not be set up.
+    #[error(transparent)]
+    Simulation(#[from] SettingsError),
+    /// A run did not reach the end of the road in the time allowed.
+    #[error("the {run} run did not reach the end of the road within {max_time_s} s (at {position_m:.1} m)")]
+    Unfinished {
+        /// "baseline" or "rtdas".
+        run: &'static str,
+        /// The time allowed, s.
+        max_time_s: f64,
+        /// Where the car was, m.
+        position_m: f64,
+    },
+}
+
+/// What to compare with which settings.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ComparisonSettings {
+    /// Driver style (envelope, critical points, comfortable braking).
+    pub style: DriverStyle,
+    /// Coasting mode of a conventional car.
+    pub coast_mode: CoastMode,
+    /// The baseline driver.
+    pub human: HumanDriverSettings,
+    /// The driver in RTDAS mode (its `coast_mode` is replaced by the one above).
+    pub rtdas: RtdasSettings,
+    /// The advisor's trigger lead, s.
+    pub advisor_lead_s: f64,
+    /// The simulation.
+    pub simulation: SimulationSettings,
+    /// Time allowed per run, s.
+    pub max_time_s: f64,
+}
+
+impl ComparisonSettings {
+    /// Defaults for `style`: neutral coasting, the default human driver, an RTDAS driver
+    /// whose deceleration limit is the larger of the vehicle's cap and the style's
+    /// comfortable braking plus 0.5 m/s^2 of room to correct towards the profile, the
+    /// seed's trigger (no lead), 0.1 s steps, 3 hours per run.
+    pub fn new(vehicle: &Vehicle, style: DriverStyle) -> Self {
+        let rtdas = RtdasSettings {
+            max_deceleration_mps2: vehicle
+                .max_deceleration_mps2
+                .max(style.comfortable_braking_mps2)
+                + 0.5,
+            ..RtdasSettings::default()
+        };
+        ComparisonSettings {
+            style,
+            coast_mode: CoastMode::Neutral,
+            human: HumanDriverSettings::default(),
+            rtdas,
+            advisor_lead_s: 0.0,
+            simulation: SimulationSettings::default(),
+            max_time_s: 3.0 * 3600.0,
+        }
+    }
+}
+
+/// One release point's share of the difference.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ComparisonEvent {
+    /// Release point offset, m.
+    pub release_offset_m: f64,
+    /// Critical point offset, m.
+    pub critical_offset_m: f64,
+    /// Critical speed, km/h.
+    pub critical_speed_kmh: f64,
+    /// What the critical point is (`stop`, `curve`, ...; `envelope_drop` if none).
+    pub kind: &'static str,
+    /// Whether the driver followed this advice (it opens only once the car reaches the
+    /// profile speed: a car already slower than the profile gets none).
+    pub advised: bool,
+    /// Speed of the RTDAS run at the critical point, km/h.
+    pub rtdas_arrival_speed_kmh: f64,
+    /// Fuel of the baseline minus the RTDAS run between release and critical point, g.
+    pub fuel_saved_g: f64,
+    /// Time of the RTDAS run minus the baseline between the two points, s.
+    pub time_lost_s: f64,
+}
+
+/// Both runs and their difference.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Comparison {
+    /// The deceleration model the plan used.
+    pub model: &'static str,
+    /// Without advice.
+    pub baseline: SimulationReport,
+    /// With advice.
+    pub rtdas: SimulationReport,
+    /// Fuel saved, percent of the baseline's.
+    pub savings_percent: f64,
+    /// Extra trip time with advice, s.
+    pub time_loss_s: f64,
+    /// Release points given as advice.
+    pub advices: usize,
+    /// Largest deceleration while following advice, m/s^2.
+    pub advised_max_deceleration_mps2: f64,
+    /// Time the RTDAS driver held the profile with throttle (coasting slowed the car more
+    /// than the plan expected), s.
+    pub holding_time_s: f64,
+    /// Per release point.
+    pub events: Vec<ComparisonEvent>,
+}
+
+/// Cumulative (position m, time s, fuel J) after each step.
+type Track = Vec<(f64, f64, f64)>;
+
+/// Runs `driver` to the end; returns the report, the track, the driver and the largest
+/// deceleration over the steps where `advising` says the driver followed advice.
+fn drive<D: Driver>(
+    vehicle: &Vehicle,
+    horizon: &Horizon,
+    driver: D,
+    settings: &ComparisonSettings,
+    run: &'static str,
+    advising: impl Fn(&D) -> bool,
+) -> Result<(SimulationReport, Track, D, f64), ComparisonError> {
+    let mut advised_max_deceleration_mps2 = 0.0_f64;
+    let mut simulation = Simulation::new(vehicle, Road::new(horizon), driver, settings.simulation)?;
+    let mut track = vec![(0.0, 0.0, 0.0)];
+    while !simulation.finished() {
+        if simulation.state().time_s >= settings.max_time_s {
+            return Err(ComparisonError::Unfinished {
+                run,
+                max_time_s: settings.max_time_s,
+                position_m: simulation.state().position_m,
+            });
+        }
+        let record = simulation.step();
+        if advising(simulation.driver()) {
+            advised_max_deceleration_mps2 =
+                advised_max_deceleration_mps2.max(-record.acceleration_mps2);
+        }
+        track.push((
+            record.end.position_m,
+            record.end.time_s,
+            simulation.totals().fuel_j,
+        ));
+    }
+    let report = simulation.report();
+    Ok((
+        report,
+        track,
+        simulation.into_driver(),
+        advised_max_deceleration_mps2,
+    ))
+}
+
+/// Time and fuel when the car first reaches `offset_m` (linear within the step), and the
+/// speed there from the neighbouring samples.
+fn at_offset(track: &Track, offset_m: f64) -> (f64, f64) {
+    let index = track.partition_point(|&(x, _, _)| x < offset_m);
+    if index == 0 {
+        return (track[0].1, track[0].2);
+    }
+    let Some(&(x1, t1, f1)) = track.get(index) else {
+        let &(_, t, f) = track.last().unwrap_or(&(0.0, 0.0, 0.0));
+        return (t, f);
+    };
+    let (x0, t0, f0) = track[index - 1];
+    let fraction = if x1 > x0 {
+        (offset_m - x0) / (x1 - x0)
+    } else {
+        1.0
+    };
+    (t0 + fraction * (t1 - t0), f0 + fraction * (f1 - f0))
+}
+
+/// Runs the baseline and the RTDAS driver on `horizon` and compares them.
+pub fn compare(
+    vehicle: &Vehicle,
+    horizon: &Horizon,
+    settings: &ComparisonSettings,
+) -> Result<Comparison, ComparisonError> {
+    let model = DecelerationModelKind::for_vehicle(vehicle, settings.coast_mode, RegenModel::Exact);
+    let planner = Planner::new(vehicle, settings.style.clone(), model)?;
+    let plan = planner.plan(horizon);
+    let trace = human_trace(horizon, &settings.style, &settings.human)?;
+    let baseline_driver = || {
+        PidDriver::new(
+            TraceFollower::new(&trace, StopSettings::default()),
+            PidGains::default(),
+        )
+    };
+    let (baseline, baseline_track, _, _) = drive(
+        vehicle,
+        horizon,
+        baseline_driver(),
+        settings,
+        "baseline",
+        |_| false,
+    )?;
+    let rtdas_settings = RtdasSettings {
+        coast_mode: settings.coast_mode,
+        ..settings.rtdas
+    };
+    let driver = RtdasDriver::new(
+        baseline_driver(),
+        PlanAdvisor::new(&plan, settings.advisor_lead_s),
+        rtdas_settings,
+    );
+    let (rtdas, rtdas_track, driver, advised_max_deceleration_mps2) = drive(
+        vehicle,
+        horizon,
+        driver,
+        settings,
+        "rtdas",
+        RtdasDriver::advising,
+    )?;
+    let fuel = &vehicle.engine.fuel;
+    let grams = |fuel_j: f64| fuel_j / fuel.lower_heating_value_j_per_kg * 1000.0;
+    let events = plan
+        .release_points
+        .iter()
+        .enumerate()
+        .map(|(index, release)| {
+            let (tb0, fb0) = at_offset(&baseline_track, release.offset_m);
+            let (tb1, fb1) = at_offset(&baseline_track, release.critical_offset_m);
+            let (tr0, fr0) = at_offset(&rtdas_track, release.offset_m);
+            let (tr1, fr1) = at_offset(&rtdas_track, release.critical_offset_m);
+            let arrival_mps = arrival_speed_mps(&rtdas_track, release.critical_offset_m);
+            ComparisonEvent {
+                release_offset_m: release.offset_m,
+                critical_offset_m: release.critical_offset_m,
+                critical_speed_kmh: release.critical_speed_mps * 3.6,
+                kind: release
+                    .critical_kind
+                    .map_or("envelope_drop", |kind| kind.name()),
+                advised: driver.advised_releases().contains(&index),
+                rtdas_arrival_speed_kmh: arrival_mps * 3.6,
+                fuel_saved_g: grams((fb1 - fb0) - (fr1 - fr0)),
+                time_lost_s: (tr1 - tr0) - (tb1 - tb0),
+            }
+        })
+        .collect();
+    Ok(Comparison {
+        model: model.name(),
+        savings_percent: (1.0 - rtdas.fuel.fuel_j / baseline.fuel.fuel_j) * 100.0,
+        time_loss_s: rtdas.time_s - baseline.time_s,
+        baseline,
+        rtdas,
+        advices: driver.advices_followed(),
+        advised_max_deceleration_mps2,
+        holding_time_s: driver.holding_time_s(),
+        events,
+    })
+}
+
+/// Speed of a run at a critical point, m/s: the lowest mean step speed from the stop
+/// tolerance before it up to the step that crosses it (0 for a car that stood there).
+fn arrival_speed_mps(track: &Track, offset_m: f64) -> f64 {
+    let from_m = offset_m - StopSettings::default().tolerance_m;
+    let first = track.partition_point(|&(x, _, _)| x < from_m).max(1);
+    let mut lowest = f64::INFINITY;
+    for index in first..track.len() {
+        let ((x0, t0, _), (x1, t1, _)) = (track[index - 1], track[index]);
+        if t1 > t0 {
+            lowest = lowest.min((x1 - x0) / (t1 - t0));
+        }
+        if x1 >= offset_m {
+            break;
+        }
+    }
+    if lowest.is_finite() {
+        lowest
+    } else {
+        0.0
+    }
+}

@@ -1,0 +1,138 @@
+//! Why a drive cycle was rejected: the line (or sample), the column and the value.
+
+use thiserror::Error;
+
+/// Where in the input a cycle error is.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum CycleLocation {
+    /// The cycle as a whole.
+    Whole,
+    /// A 1-based line of CSV text.
+    Line(usize),
+    /// A 0-based sample index given to [`crate::TimeCycle::new`].
+    Sample(usize),
+}
+
+/// What is wrong.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum CycleProblem {
+    /// Fewer than two samples.
+    #[error("a cycle needs at least 2 samples, found {samples}")]
+    TooShort {
+        /// Samples found.
+        samples: usize,
+    },
+    /// The header names no known layout.
+    #[error(
+        "unknown header: expected the FASTSim layout `cycSecs,cycMps[,cycGrade]` or the plain layout `time_s,speed_mps[,grade]` (other columns are ignored)"
+    )]
+    UnknownHeader,
+    /// A header names the same column twice.
+    #[error("column named twice")]
+    DuplicateColumn,
+    /// A row has fewer fields than the header needs.
+    #[error("row has {found} fields, the header needs at least {needed}")]
+    MissingField {
+        /// Fields found in the row.
+        found: usize,
+        /// Fields needed to reach every used column.
+        needed: usize,
+    },
+    /// A value is not a number.
+    #[error("not a number")]
+    NotANumber,
+    /// A value is NaN or infinite.
+    #[error("not a finite number")]
+    NotFinite,
+    /// Time does not increase.
+    #[error("time must increase: the previous sample is at {previous_s} s")]
+    TimeNotIncreasing {
+        /// Time of the previous sample, s.
+        previous_s: f64,
+    },
+    /// Speed is negative or not finite.
+    #[error("speed must be a finite number at or above 0 m/s")]
+    BadSpeed,
+    /// Grade is outside +-40 % or not finite.
+    #[error("grade (rise over run) must be finite and within +-0.4")]
+    BadGrade,
+}
+
+/// Why a drive cycle was rejected.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[error("{}{problem}", location_prefix(.location, .column, .value))]
+pub struct CycleError {
+    /// Where.
+    pub location: CycleLocation,
+    /// The column, when one is at fault (the header's name, e.g. `cycMps`).
+    pub column: Option<String>,
+    /// The value as written, when one is at fault.
+    pub value: Option<String>,
+    /// What is wrong.
+    pub problem: CycleProblem,
+}
+
+fn location_prefix(
+    location: &CycleLocation,
+    column: &Option<String>,
+    value: &Option<String>,
+) -> String {
+    let mut text = match location {
+        CycleLocation::Whole => String::new(),
+        CycleLocation::Line(line) => format!("line {line}"),
+        CycleLocation::Sample(index) => format!("sample {index}"),
+    };
+    if let Some(column) = column {
+        if !text.is_empty() {
+            text.push_str(", ");
+        }
+        text.push_str(&format!("column {column}"));
+    }
+    if let Some(value) = value {
+        if !text.is_empty() {
+            text.push_str(", ");
+        }
+        text.push_str(&format!("value {value:?}"));
+    }
+    if !text.is_empty() {
+        text.push_str(": ");
+    }
+    text
+}
+
+impl CycleError {
+    /// An error about the cycle as a whole.
+    pub fn whole(problem: CycleProblem) -> Self {
+        CycleError {
+            location: CycleLocation::Whole,
+            column: None,
+            value: None,
+            problem,
+        }
+    }
+
+    /// An error about a value of sample `index`.
+    pub fn sample(index: usize, column: &str, value: String, problem: CycleProblem) -> Self {
+        CycleError {
+            location: CycleLocation::Sample(index),
+            column: Some(column.to_owned()),
+            value: Some(value),
+            problem,
+        }
+    }
+
+    /// An error about line `line` (1-based) of CSV text.
+    pub fn line(
+        line: usize,
+        column: Option<&str>,
+        value: Option<&str>,
+        problem: CycleProblem,
+    ) -> Self {
+        CycleError {
+            location: CycleLocation::Line(line),
+            column: column.map(str::to_owned),
+            value: value.map(str::to_owned),
+            problem,
+        }
+    }
+}
