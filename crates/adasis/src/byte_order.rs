@@ -1,12 +1,12 @@
 //! The byte order of a bus: how the 8 payload bytes form the 64-bit message word.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// How the 8 bytes of a CAN payload form the 64-bit ADASIS word `W` (spec §1).
 ///
 /// Both occur in production, so it is a per-bus setting. Field positions (`W[hi:lo]`) are the
 /// same in both orders; only the mapping of `W` to bytes differs.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ByteOrder {
     /// Motorola (big-endian): byte 0 holds `W[63:56]`, the message type is in byte 0.

@@ -1,7 +1,7 @@
 //! Enumerations of coded fields with a fixed code table (spec §2), and the macro that
 //! defines them with their codes.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Defines a field enumeration with `code()` and `from_code()` from a `Variant = code` list.
 macro_rules! code_enum {
@@ -10,7 +10,7 @@ macro_rules! code_enum {
         $name:ident { $( $(#[$variant_meta:meta])* $variant:ident = $code:literal, )+ }
     ) => {
         $(#[$meta])*
-        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+        #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
         #[serde(rename_all = "snake_case")]
         pub enum $name {
             $( $(#[$variant_meta])* $variant, )+

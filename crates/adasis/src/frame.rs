@@ -2,11 +2,11 @@
 
 use std::fmt;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// A CAN identifier: 11-bit standard or 29-bit extended. ADASIS v2 dispatches on the
 /// in-band message type, not on the identifier (several types may share one id).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum CanId {
     /// 11-bit identifier, 0..=0x7FF.

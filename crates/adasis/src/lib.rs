@@ -15,6 +15,11 @@
 //!
 //! [`candump`] reads and writes can-utils candump logs of frames, from and to text.
 //!
+//! [`provider`] turns a route [`rtdas_horizon::Horizon`] and vehicle states into the
+//! timestamped frames of a horizon provider; [`reconstruct`] turns received frames back
+//! into the most probable path ahead, a [`rtdas_horizon::PathHorizon`]. How rtdas maps its
+//! horizon onto ADASIS v2 and back is in `docs/adasis.md`.
+//!
 //! No IO: payloads in, payloads out.
 
 mod byte_order;
@@ -35,6 +40,8 @@ mod position;
 mod profile_long;
 mod profile_short;
 mod profile_type;
+pub mod provider;
+pub mod reconstruct;
 mod segment;
 pub mod slope;
 mod stub;
@@ -61,5 +68,12 @@ pub use crate::position::Position;
 pub use crate::profile_long::ProfileLong;
 pub use crate::profile_short::ProfileShort;
 pub use crate::profile_type::{ProfileLongType, ProfileShortType};
+pub use crate::provider::{
+    CanIds, PlannedCounts, Provider, ProviderConfig, ProviderError, ProviderStats, TimedFrame,
+    VehicleState,
+};
+pub use crate::reconstruct::{
+    Diagnostics, Reconstructor, ReconstructorConfig, Unavailable, VehiclePosition,
+};
 pub use crate::segment::Segment;
 pub use crate::stub::Stub;

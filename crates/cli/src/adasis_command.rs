@@ -19,6 +19,8 @@ use rtdas_adasis::candump::parse_line;
 use rtdas_adasis::{decode, ByteOrder, LoggedFrame, Message};
 use serde::Serialize;
 
+use crate::adasis_encode::EncodeArgs;
+
 /// `adasis` subcommands.
 #[derive(Debug, Subcommand)]
 pub enum AdasisCommand {
@@ -29,6 +31,14 @@ pub enum AdasisCommand {
     ///
     /// Example: candump -L can0 | rtdas adasis decode - --byte-order intel
     Decode(DecodeArgs),
+    /// Drive along a horizon and write what an ADASIS v2 provider sends as a candump log.
+    ///
+    /// The drive is the advised speed of --vehicle (or a constant --speed-kmh); the provider
+    /// sends META-DATA, POSITION at 10 Hz, SEGMENT, STUB, PROFILE SHORT and LONG up to 8 km
+    /// ahead, with retransmissions (docs/adasis.md).
+    ///
+    /// Example: rtdas adasis encode --route andorra-la-vella--pas-de-la-casa --vehicle vehicles/ice-compact.toml --out out/cg2.log
+    Encode(Box<EncodeArgs>),
 }
 
 /// The byte order of the bus (clap mirror of [`ByteOrder`]).
@@ -94,7 +104,7 @@ enum Outcome {
 }
 
 /// Parses `--id` values into raw identifiers.
-fn id_filter(ids: &[String]) -> Result<BTreeSet<u32>> {
+pub(crate) fn id_filter(ids: &[String]) -> Result<BTreeSet<u32>> {
     ids.iter()
         .map(|text| {
             let trimmed = text.trim();

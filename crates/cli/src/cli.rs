@@ -6,6 +6,7 @@ use clap::{Args, Parser, Subcommand, ValueEnum};
 use rtdas_planner::{CoastMode, RegenModel};
 
 use crate::adasis_command::AdasisCommand;
+use crate::advise_command::AdviseArgs;
 use crate::cycle_command::CycleArgs;
 use crate::horizon_source::MapArgs;
 use crate::simulate_command::SimulateArgs;
@@ -48,6 +49,12 @@ pub enum Command {
     /// ADASIS v2 over CAN: decode candump logs.
     #[command(subcommand)]
     Adasis(AdasisCommand),
+    /// Advise in real time from ADASIS v2 frames: a candump log, standard input or a CAN
+    /// interface in, advisories (release_gas, brake_needed, clear, no_advice) out as JSON
+    /// lines.
+    ///
+    /// Example: candump -L can0 | rtdas advise --candump - --vehicle vehicles/hybrid-thesis.toml
+    Advise(AdviseArgs),
 }
 
 /// Output formats of `plan`.

@@ -1,6 +1,8 @@
 //! The `rtdas` command-line tool.
 
 mod adasis_command;
+mod adasis_encode;
+mod advise_command;
 mod cli;
 mod cycle_command;
 mod geojson;
@@ -30,6 +32,8 @@ fn main() -> ExitCode {
         Command::Cycle(args) => cycle_command::run(&args),
         Command::Simulate(args) => simulate_command::run(&args),
         Command::Adasis(AdasisCommand::Decode(args)) => adasis_command::decode_log(&args),
+        Command::Adasis(AdasisCommand::Encode(args)) => adasis_encode::run(&args),
+        Command::Advise(args) => advise_command::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

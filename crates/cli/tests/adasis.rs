@@ -215,3 +215,219 @@ fn bad_input_is_named_by_line_column_and_value() {
     );
     assert_eq!(records[1]["data"], json!("E064883C1E14A400"));
 }
+
+#[test]
+fn encode_writes_a_drive_that_decodes_to_its_positions() {
+    let out = std::env::temp_dir().join(format!("rtdas-encode-{}.log", std::process::id()));
+    let out_text = out.to_str().expect("utf-8 temp path");
+    let output = rtdas(
+        &[
+            "adasis",
+            "encode",
+            "--horizon",
+            "test-data/horizons/mountain-road.json",
+            "--speed-kmh",
+            "72",
+            "--byte-order",
+            "intel",
+            "--can-ids",
+            "single",
+            "--out",
+            out_text,
+        ],
+        "",
+    );
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let decoded = rtdas(&["adasis", "decode", out_text, "--byte-order", "intel"], "");
+    std::fs::remove_file(&out).expect("remove the log");
+    assert!(
+        decoded.status.success(),
+        "{}",
+        String::from_utf8_lossy(&decoded.stderr)
+    );
+    let records = json_lines(&decoded);
+    let positions: Vec<&Value> = records
+        .iter()
+        .filter(|record| record["message_type"] == "position")
+        .collect();
+    // 4260 m at 20 m/s is 213 s: a POSITION every 0.1 s from t = 0, sent 0.1 s (its age) later.
+    assert_eq!(positions.len(), 2131);
+    for (index, position) in positions.iter().enumerate() {
+        let time_s = index as f64 * 0.1;
+        let sent_s = position["timestamp_s"].as_f64().expect("timestamp") - 1_765_670_400.0;
+        assert!(
+            (sent_s - time_s - 0.1).abs() < 2e-6,
+            "{index}: sent at {sent_s} s"
+        );
+        assert_eq!(position["speed_mps"], json!(20.0), "{index}");
+        assert_eq!(position["position_age_ms"], json!(100.0), "{index}");
+        let offset_m = (20.0 * time_s).round() as u64 % 8191;
+        assert_eq!(position["offset_m"], json!(offset_m), "{index}");
+    }
+    assert!(records.iter().all(|record| record["can_id"] == "18F0F69F"));
+    for kind in ["meta_data", "segment", "profile_short", "profile_long"] {
+        assert!(
+            records.iter().any(|record| record["message_type"] == kind),
+            "no {kind}"
+        );
+    }
+    let times: Vec<f64> = records
+        .iter()
+        .map(|r| r["timestamp_s"].as_f64().expect("time"))
+        .collect();
+    assert!(
+        times.windows(2).all(|pair| pair[0] <= pair[1]),
+        "timestamps go forwards"
+    );
+}
+
+#[test]
+fn advise_reads_an_encoded_drive_and_prints_advisories_as_json_lines() {
+    let out = std::env::temp_dir().join(format!("rtdas-advise-{}.log", std::process::id()));
+    let log = out.to_str().expect("utf-8 temp path");
+    let vehicle = "vehicles/hybrid-thesis.toml";
+    let horizon = "test-data/horizons/mountain-road.json";
+    let encoded = rtdas(
+        &[
+            "adasis",
+            "encode",
+            "--horizon",
+            horizon,
+            "--vehicle",
+            vehicle,
+            "--out",
+            log,
+        ],
+        "",
+    );
+    assert!(
+        encoded.status.success(),
+        "{}",
+        String::from_utf8_lossy(&encoded.stderr)
+    );
+    let advised = rtdas(
+        &[
+            "advise",
+            "--candump",
+            log,
+            "--vehicle",
+            vehicle,
+            "--diagnostics",
+        ],
+        "",
+    );
+    std::fs::remove_file(&out).expect("remove the log");
+    assert!(
+        advised.status.success(),
+        "{}",
+        String::from_utf8_lossy(&advised.stderr)
+    );
+    let advisories = json_lines(&advised);
+    assert_eq!(
+        advisories[0]["type"],
+        json!("no_advice"),
+        "{}",
+        advisories[0]
+    );
+    let due: Vec<&Value> = advisories
+        .iter()
+        .filter(|a| a["type"] == "release_gas" && a["due"] == json!(true))
+        .collect();
+    assert!(due.len() >= 3, "{} due release_gas", due.len());
+    // The planner's release points of the same horizon are announced within 5 m where the
+    // drive comes to them at the cruise speed (not while it still accelerates from a stop);
+    // `advise` knows the speed from POSITION only, in 0.2 m/s steps, so "at the cruise
+    // speed" is within 0.1 m/s, which moves a release point by up to about 2 m here.
+    let plan = std::process::Command::new(env!("CARGO_BIN_EXE_rtdas"))
+        .args([
+            "plan",
+            "--horizon",
+            horizon,
+            "--vehicle",
+            vehicle,
+            "--format",
+            "json",
+        ])
+        .current_dir(repo())
+        .output()
+        .expect("plan");
+    let plan: Value = serde_json::from_slice(&plan.stdout).expect("plan json");
+    let mut checked = 0;
+    for release in plan["release_points"].as_array().expect("release points") {
+        let offset_m = release["offset_m"].as_f64().expect("offset");
+        let speed_mps = release["speed_mps"].as_f64().expect("speed");
+        let critical_m = release["critical_offset_m"]
+            .as_f64()
+            .expect("critical offset");
+        let at_cruise: Vec<&Value> = advisories
+            .iter()
+            .filter(|a| {
+                let at_m = a["path_offset_m"].as_f64().unwrap_or(f64::NAN);
+                a["type"] == "release_gas"
+                    && (a["speed_mps"].as_f64().unwrap_or(0.0) - speed_mps).abs() <= 0.1 + 1e-9
+                    && (offset_m - 300.0..offset_m).contains(&at_m)
+                    && (a["critical_path_offset_m"].as_f64().unwrap_or(f64::NAN) - critical_m).abs()
+                        <= 5.0
+            })
+            .collect();
+        if at_cruise.is_empty() {
+            continue;
+        }
+        checked += 1;
+        let nearest_m = at_cruise
+            .iter()
+            .map(|a| (a["release_path_offset_m"].as_f64().unwrap_or(f64::NAN) - offset_m).abs())
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            nearest_m <= 5.0,
+            "release at {offset_m} m announced {nearest_m} m away at best"
+        );
+    }
+    assert!(checked >= 6, "{checked} release points checked");
+    let diagnostics: Value = serde_json::from_str(
+        String::from_utf8_lossy(&advised.stderr)
+            .lines()
+            .last()
+            .expect("diagnostics line"),
+    )
+    .expect("diagnostics json");
+    assert_eq!(diagnostics["counter_gaps"]["position"], json!(0));
+    assert!(diagnostics["frames"].as_u64().expect("frames") > 10_000);
+}
+
+#[test]
+fn advise_errors_name_the_problem() {
+    let cases: [(&[&str], &str, &str); 3] = [
+        (
+            &[
+                "advise",
+                "--candump",
+                "-",
+                "--vehicle",
+                "vehicles/ice-compact.toml",
+            ],
+            "can0 3A0#2064883C1E14A400\n",
+            "error: in standard input: line 1 has no timestamp; the advisor needs reception times",
+        ),
+        (
+            &["advise", "--vehicle", "vehicles/ice-compact.toml"],
+            "",
+            "error: give --candump LOG (or - for standard input) or --can-interface IFACE",
+        ),
+        (
+            &["advise", "--candump", "-", "--vehicle", "no/such.toml"],
+            "",
+            "error: cannot read vehicle file no/such.toml",
+        ),
+    ];
+    for (args, stdin, expected) in cases {
+        let output = rtdas(args, stdin);
+        assert!(!output.status.success(), "{args:?} succeeded");
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(stderr.starts_with(expected), "{args:?}: {stderr}");
+    }
+}

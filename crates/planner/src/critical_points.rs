@@ -28,7 +28,7 @@
 
 use rtdas_horizon::units::mps_to_kmh;
 use rtdas_horizon::{Horizon, PointFeature, PointKind, RoadForm};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::envelope::{legal_speed_mps, limiter, Limiter, SpeedEnvelope};
 use crate::style::{DriverStyle, SignalPolicy};
@@ -37,7 +37,7 @@ use crate::style::{DriverStyle, SignalPolicy};
 pub const SAME_OFFSET_TOLERANCE_M: f64 = 1e-6;
 
 /// What makes a critical point.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum CriticalKind {
     /// The speed limit drops (at the sign: the start of the segment).

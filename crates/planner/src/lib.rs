@@ -15,6 +15,7 @@
 pub mod critical_points;
 pub mod curve_speed;
 pub mod deceleration;
+pub mod drive;
 pub mod envelope;
 mod fast_run;
 pub mod integrate;

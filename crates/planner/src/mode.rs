@@ -1,9 +1,9 @@
 //! The label of each profile stretch.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// What the car does on a stretch of the profile.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum ProfileMode {
     /// Driving at the speed the driver would drive anyway (the envelope).

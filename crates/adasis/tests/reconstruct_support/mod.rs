@@ -1,0 +1,272 @@
+//! Helpers of the provider and reconstructor tests: the bundled routes' horizons, driving
+//! a provider along a route, and comparing a reconstructed horizon with the original.
+
+#![allow(dead_code)] // each test file uses a part
+
+use std::path::{Path, PathBuf};
+
+use rtdas_adasis::curvature;
+use rtdas_adasis::provider::mapping::TURN_ANGLE_STEP_DEG;
+use rtdas_adasis::{Provider, TimedFrame, VehicleState};
+use rtdas_horizon::{Horizon, PathHorizon, PointKind};
+use rtdas_map::dem::{ElevationModel, SrtmTile};
+use rtdas_map::named_routes::parse_routes;
+use rtdas_map::osm::import_pbf;
+use rtdas_map::route_horizon::{build_route_horizon, RouteHorizonConfig};
+use rtdas_map::routing::{LatLon, Router};
+
+/// The repository root.
+pub fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// The horizon of every route of `data/routes.toml`, by name, built like the map and CLI
+/// tests build them (bundled OSM extract and SRTM tile, default settings).
+pub fn route_horizons() -> Vec<(String, Horizon)> {
+    let root = repo();
+    let network =
+        import_pbf(&std::fs::read(root.join("data/osm/andorra-latest.osm.pbf")).expect("osm"))
+            .expect("import");
+    let mut elevation = ElevationModel::new();
+    let tile = std::fs::read(root.join("data/dem/N42E001.hgt.zip")).expect("dem");
+    elevation.add(SrtmTile::from_file_bytes("N42E001.hgt.zip", &tile).expect("tile"));
+    let routes =
+        parse_routes(&std::fs::read_to_string(root.join("data/routes.toml")).expect("routes"))
+            .expect("valid routes file");
+    let router = Router::new(&network);
+    routes
+        .into_iter()
+        .map(|named| {
+            let vias: Vec<LatLon> = named
+                .via_deg
+                .iter()
+                .map(|&(lat, lon)| LatLon::new(lat, lon))
+                .collect();
+            let route = router
+                .route(
+                    LatLon::new(named.from_deg.0, named.from_deg.1),
+                    LatLon::new(named.to_deg.0, named.to_deg.1),
+                    &vias,
+                )
+                .expect(&named.name);
+            let horizon = build_route_horizon(&route, &elevation, &RouteHorizonConfig::default())
+                .expect(&named.name)
+                .horizon;
+            (named.name, horizon)
+        })
+        .collect()
+}
+
+/// The frames of a provider driving the whole route at `speed_mps` (states at 10 Hz from
+/// time 0), then standing at the end for `dwell_s`.
+pub fn drive(
+    provider: &mut Provider,
+    length_m: f64,
+    speed_mps: f64,
+    dwell_s: f64,
+) -> Vec<TimedFrame> {
+    let mut frames = Vec::new();
+    let period_s = 0.1;
+    let drive_s = length_m / speed_mps;
+    let steps = ((drive_s + dwell_s) / period_s).ceil() as usize;
+    for step in 0..=steps {
+        let time_s = step as f64 * period_s;
+        let offset_m = (time_s * speed_mps).min(length_m);
+        let speed = if offset_m >= length_m { 0.0 } else { speed_mps };
+        provider
+            .step(
+                VehicleState {
+                    time_s,
+                    offset_m,
+                    speed_mps: speed,
+                },
+                &mut frames,
+            )
+            .expect("valid state");
+    }
+    frames
+}
+
+/// The worst errors found by [`compare`].
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Comparison {
+    /// Segments compared.
+    pub segments: usize,
+    /// Points compared.
+    pub points: usize,
+    /// Largest |slope error|, percent.
+    pub slope_error_percent: f64,
+    /// Largest |curvature error| relative to the half code step there, (1 = half a step).
+    pub curvature_error_half_steps: f64,
+    /// Largest |curvature error|, 1/m.
+    pub curvature_error_per_m: f64,
+    /// Largest |point offset error|, m.
+    pub point_offset_error_m: f64,
+    /// Largest |turn angle error|, degrees.
+    pub turn_angle_error_deg: f64,
+}
+
+impl Comparison {
+    /// The worst of two comparisons.
+    pub fn worst(self, other: Comparison) -> Comparison {
+        Comparison {
+            segments: self.segments + other.segments,
+            points: self.points + other.points,
+            slope_error_percent: self.slope_error_percent.max(other.slope_error_percent),
+            curvature_error_half_steps: self
+                .curvature_error_half_steps
+                .max(other.curvature_error_half_steps),
+            curvature_error_per_m: self.curvature_error_per_m.max(other.curvature_error_per_m),
+            point_offset_error_m: self.point_offset_error_m.max(other.point_offset_error_m),
+            turn_angle_error_deg: self.turn_angle_error_deg.max(other.turn_angle_error_deg),
+        }
+    }
+}
+
+/// Half the curvature code step at the code of `curvature_per_m` (the wire resolution),
+/// 1/m; 0 beyond the code's range (clamped).
+pub fn half_curvature_step_per_m(curvature_per_m: f64) -> f64 {
+    let code = curvature::code_from_curvature_left_positive(curvature_per_m).expect("finite");
+    let here = curvature::curvature_per_m_left_positive(code).expect("valid");
+    let neighbour = [code.saturating_sub(1), (code + 1).min(1022)]
+        .into_iter()
+        .filter(|&other| other != code)
+        .map(|other| (curvature::curvature_per_m_left_positive(other).expect("valid") - here).abs())
+        .fold(0.0, f64::max);
+    neighbour / 2.0
+}
+
+/// Compares the reconstructed `path` (path offsets = route offsets) with the `original`
+/// route horizon over their overlap, with the curvature/slope tolerances of the wire
+/// resolution (`curvature_deadband_codes` extra codes allowed). `Err` names the first
+/// difference.
+pub fn compare(
+    original: &Horizon,
+    path: &PathHorizon,
+    curvature_deadband_codes: u16,
+) -> Result<Comparison, String> {
+    let start_m = path.start_offset_m;
+    let end_m = path.end_offset_m();
+    let mut comparison = Comparison::default();
+    let boundaries = original.boundaries_m();
+    for (index, segment) in original.segments().iter().enumerate() {
+        let (from_m, to_m) = (boundaries[index], boundaries[index + 1]);
+        if to_m - from_m < 2.0 || from_m < start_m || to_m > end_m {
+            continue;
+        }
+        let middle_m = (from_m + to_m) / 2.0;
+        let got = &path.horizon.segments()[path.horizon.segment_index_at(middle_m - start_m)];
+        let at = || format!("segment {index} at {from_m:.1} m");
+        let slope_error = (got.slope_percent - segment.slope_percent).abs();
+        if slope_error > 0.05 + 1e-9 {
+            return Err(format!(
+                "{}: slope {} vs {}",
+                at(),
+                got.slope_percent,
+                segment.slope_percent
+            ));
+        }
+        let clamped = segment.curvature_per_m.clamp(
+            -curvature::MAX_CURVATURE_PER_M,
+            curvature::MAX_CURVATURE_PER_M,
+        );
+        let curvature_error = (got.curvature_per_m - clamped).abs();
+        let half_step = half_curvature_step_per_m(clamped);
+        let allowed = half_step * (1.0 + 2.0 * f64::from(curvature_deadband_codes)) + 1e-12;
+        if curvature_error > allowed {
+            return Err(format!(
+                "{}: curvature {} vs {} (allowed {allowed})",
+                at(),
+                got.curvature_per_m,
+                segment.curvature_per_m
+            ));
+        }
+        if got.speed_limit_mps != segment.speed_limit_mps {
+            return Err(format!(
+                "{}: speed limit {:?} vs {:?}",
+                at(),
+                got.speed_limit_mps,
+                segment.speed_limit_mps
+            ));
+        }
+        if got.road_form != segment.road_form || got.flags != segment.flags {
+            return Err(format!(
+                "{}: {:?} {:?} vs {:?} {:?}",
+                at(),
+                got.road_form,
+                got.flags,
+                segment.road_form,
+                segment.flags
+            ));
+        }
+        comparison.segments += 1;
+        comparison.slope_error_percent = comparison.slope_error_percent.max(slope_error);
+        comparison.curvature_error_per_m = comparison.curvature_error_per_m.max(curvature_error);
+        if half_step > 0.0 {
+            comparison.curvature_error_half_steps = comparison
+                .curvature_error_half_steps
+                .max(curvature_error / half_step);
+        }
+    }
+    // Points: every original point inside the overlap (1 m margin) is there, and every
+    // reconstructed point (2 m margin: offsets are rounded to metres) is an original one.
+    let inside = |offset_m: f64, margin_m: f64| {
+        offset_m >= start_m + margin_m && offset_m <= end_m - margin_m
+    };
+    let same = |a: &rtdas_horizon::PointFeature,
+                a_start_m: f64,
+                b: &rtdas_horizon::PointFeature,
+                b_start_m: f64| {
+        std::mem::discriminant(&a.kind) == std::mem::discriminant(&b.kind)
+            && (a.offset_m + a_start_m - b.offset_m - b_start_m).abs() <= 1.0
+    };
+    let expected: Vec<_> = original
+        .points()
+        .iter()
+        .filter(|point| inside(point.offset_m, 1.0))
+        .collect();
+    let got: Vec<_> = path.horizon.points().iter().collect();
+    for point in &got {
+        if inside(point.offset_m + start_m, 2.0)
+            && !original
+                .points()
+                .iter()
+                .any(|candidate| same(candidate, 0.0, point, start_m))
+        {
+            return Err(format!(
+                "point {point:?} (+{start_m} m) is not in the original"
+            ));
+        }
+    }
+    for point in expected {
+        let found = got
+            .iter()
+            .find(|candidate| same(candidate, start_m, point, 0.0));
+        let Some(found) = found else {
+            return Err(format!("point {point:?} missing"));
+        };
+        comparison.points += 1;
+        comparison.point_offset_error_m = comparison
+            .point_offset_error_m
+            .max((found.offset_m + start_m - point.offset_m).abs());
+        if let (
+            PointKind::JunctionTurn {
+                turn_angle_deg: want,
+            },
+            PointKind::JunctionTurn {
+                turn_angle_deg: have,
+            },
+        ) = (point.kind, found.kind)
+        {
+            let error = ((have - want + 540.0).rem_euclid(360.0) - 180.0).abs();
+            if error > TURN_ANGLE_STEP_DEG / 2.0 + 1e-9 {
+                return Err(format!(
+                    "junction at {} m: {have} vs {want} degrees",
+                    point.offset_m
+                ));
+            }
+            comparison.turn_angle_error_deg = comparison.turn_angle_error_deg.max(error);
+        }
+    }
+    Ok(comparison)
+}

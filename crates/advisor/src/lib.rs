@@ -1,0 +1,73 @@
+//! The rtdas real-time advisor (issue 4, point 5): a sans-IO state machine that turns
+//! snapshots of the road ahead and vehicle positions into "release the gas pedal" advice.
+//!
+//! # Data flow
+//!
+//! ```text
+//! Event::Horizon(PathHorizon) ──► PathProfile::update ──► profile in path offsets
+//!                                  (incremental backward pass, certainty pass)
+//! Event::Position / VehicleSpeed / Tick ──► checks (fresh, consistent) ──► lookup ──► Advisory
+//! ```
+//!
+//! The advisor ([`Advisor`]) knows nothing of CAN: the ADASIS reconstructor turns frames
+//! into [`rtdas_horizon::PathHorizon`] snapshots and positions, and [`CanAdvisor`] joins
+//! the two; the CLI prints the advisories as JSON lines. Time is an input (`now_s` on every
+//! [`Event`]); nothing here reads a clock.
+//!
+//! # Planning ([`PathProfile`])
+//!
+//! A snapshot is planned with the planner's public API (envelope, critical points,
+//! `backward_pass_into`), kept in path offsets so that positions need no conversion.
+//! When a snapshot continues the previous one (same path, the old road kept up to some
+//! boundary, new road at the far end, old road possibly forgotten at the start), only a
+//! tail is re-passed, and the old profile is kept where the new pass merges into it; the
+//! result equals `Planner::plan` on the snapshot. The envelope and the critical points
+//! are kept likewise between two segments driven at their legal speed that bound the
+//! changes (a bend run never spans such a segment). A second pass with a stop at the end
+//! finds how far the profile is *certain*: the horizon's end is where knowledge ends,
+//! not a stop, and no road after it can change the profile before
+//! [`PathProfile::certain_end_m`].
+//!
+//! # Advice ([`Advisory`])
+//!
+//! On each position update (a lookup with a forward-moving cursor, no replanning):
+//!
+//! * `release_gas`: the release point for the *current* speed (where the profile drops
+//!   below it; at cruise speed the planner's release point) lies within the preview
+//!   (`preview_s` of driving, a setting); `due` when it is one reaction time ahead or less:
+//!   the seed's trigger, vehicle speed at or above the profile speed, with the driver's
+//!   reaction time as the lead. It carries the distance and time to the release, the
+//!   critical point's kind, distance and speed, and the arrival speed there.
+//! * `brake_needed`: on a coast or regen stretch the vehicle is faster than the profile by
+//!   more than `brake_margin_mps` (its coasting curve stays above the profile to the
+//!   target), or on a brake stretch it is at or above the profile.
+//! * `clear`: nothing within the preview.
+//! * `no_advice` with a reason ([`NoAdviceReason`]): no data yet, the source has no
+//!   horizon, the position is stale (older than `stale_after_s` on the events' clock),
+//!   the advice needs the profile beyond its certain end, the position is on another path
+//!   or outside the horizon, time went backwards, or an input was not finite. Stale or
+//!   inconsistent data never produce advice; a clean position restores it at once.
+//!
+//! Between profile points the square of the speed is interpolated linearly (exact under
+//! constant deceleration, seed eq. 5.30). The position is dead-reckoned from the last
+//! POSITION with the freshest speed (a newer `VehicleSpeed` wins). [`Advisor::handle`]
+//! returns an advisory when it changes (type or `no_advice` reason) and at every update
+//! of a running `release_gas` countdown or `brake_needed`.
+
+mod advisor;
+mod advisory;
+mod can;
+mod event;
+mod lookup;
+mod path_profile;
+mod road_inputs;
+mod settings;
+mod snapshot_match;
+mod tail_pass;
+
+pub use crate::advisor::Advisor;
+pub use crate::advisory::{Advisory, BrakeNeeded, Clear, NoAdvice, NoAdviceReason, ReleaseGas};
+pub use crate::can::CanAdvisor;
+pub use crate::event::Event;
+pub use crate::path_profile::{PathCritical, PathPoint, PathProfile, ReplanReport};
+pub use crate::settings::{AdvisorSettings, SettingsError};
