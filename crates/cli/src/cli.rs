@@ -8,6 +8,7 @@ use rtdas_planner::{CoastMode, RegenModel};
 use crate::adasis_command::AdasisCommand;
 use crate::advise_command::AdviseArgs;
 use crate::cycle_command::CycleArgs;
+use crate::dashboard_command::DashboardArgs;
 use crate::horizon_source::MapArgs;
 use crate::simulate_command::SimulateArgs;
 
@@ -55,6 +56,12 @@ pub enum Command {
     ///
     /// Example: candump -L can0 | rtdas advise --candump - --vehicle vehicles/hybrid-thesis.toml
     Advise(AdviseArgs),
+    /// The driver display: a drive replayed on a local web page (cue, countdown, target
+    /// speed, the road ahead, speed against the profile), from a replay file or built from
+    /// a route through the ADASIS v2 chain and the real-time advisor.
+    ///
+    /// Example: rtdas dashboard --route andorra-la-vella--sant-julia-de-loria --speedup 4
+    Dashboard(DashboardArgs),
 }
 
 /// Output formats of `plan`.

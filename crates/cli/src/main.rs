@@ -5,6 +5,7 @@ mod adasis_encode;
 mod advise_command;
 mod cli;
 mod cycle_command;
+mod dashboard_command;
 mod geojson;
 mod horizon_source;
 mod load;
@@ -34,6 +35,7 @@ fn main() -> ExitCode {
         Command::Adasis(AdasisCommand::Decode(args)) => adasis_command::decode_log(&args),
         Command::Adasis(AdasisCommand::Encode(args)) => adasis_encode::run(&args),
         Command::Advise(args) => advise_command::run(&args),
+        Command::Dashboard(args) => dashboard_command::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
