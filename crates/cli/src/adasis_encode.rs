@@ -18,7 +18,6 @@ use rtdas_adasis::provider::{CanIds, Provider, ProviderConfig, TimedFrame, Vehic
 use rtdas_adasis::LoggedFrame;
 use rtdas_horizon::units::kmh_to_mps;
 use rtdas_planner::drive::{advised_drive, DriveSample, DriveSettings};
-use rtdas_planner::{DecelerationModelKind, Planner};
 
 use crate::adasis_command::ByteOrderArg;
 use crate::cli::{CoastModeArg, RegenModelArg};
@@ -179,14 +178,12 @@ fn drive(args: &EncodeArgs, horizon: &rtdas_horizon::Horizon) -> Result<Vec<Driv
         );
     }
     let vehicle = load::vehicle(vehicle_path)?;
-    let style = load::style(&args.style)?;
-    let model = DecelerationModelKind::for_vehicle(
+    let planner = load::planner(
         &vehicle,
+        &args.style,
         args.coast_mode.into(),
         args.regen_model.into(),
-    );
-    let planner =
-        Planner::new(&vehicle, style, model).context("cannot plan with this vehicle and style")?;
+    )?;
     let plan = planner.plan(horizon);
     Ok(advised_drive(
         &plan,

@@ -20,7 +20,6 @@ use rtdas_adasis::candump::parse_line;
 use rtdas_adasis::reconstruct::{Reconstructor, ReconstructorConfig};
 use rtdas_adasis::Frame;
 use rtdas_advisor::{Advisor, AdvisorSettings, Advisory, CanAdvisor};
-use rtdas_planner::{DecelerationModelKind, Planner};
 
 use crate::adasis_command::{id_filter, ByteOrderArg};
 use crate::cli::{CoastModeArg, RegenModelArg};
@@ -141,14 +140,12 @@ fn print(out: &mut impl Write, advisory: &Advisory) -> Result<()> {
 /// The vehicle's planner, the advisor and the reconstructor, from the arguments.
 fn can_advisor(args: &AdviseArgs) -> Result<CanAdvisor> {
     let vehicle = load::vehicle(&args.vehicle)?;
-    let style = load::style(&args.style)?;
-    let model = DecelerationModelKind::for_vehicle(
+    let planner = load::planner(
         &vehicle,
+        &args.style,
         args.coast_mode.into(),
         args.regen_model.into(),
-    );
-    let planner =
-        Planner::new(&vehicle, style, model).context("cannot plan with this vehicle and style")?;
+    )?;
     let settings = AdvisorSettings {
         preview_s: args.preview_s,
         ..AdvisorSettings::default()

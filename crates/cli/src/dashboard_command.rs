@@ -18,7 +18,6 @@ use rtdas_dashboard::{
     build_replay, parse_replay, write_replay, BuildSettings, Dashboard, DashboardSettings,
     ParsedReplay, Replay, ReplaySource,
 };
-use rtdas_planner::{DecelerationModelKind, Planner};
 
 use crate::cli::{CoastModeArg, RegenModelArg};
 use crate::horizon_source::{self, MapArgs};
@@ -136,14 +135,12 @@ fn built_replay(args: &DashboardArgs) -> Result<(String, Replay)> {
         }
     };
     let vehicle = load::vehicle(&args.vehicle)?;
-    let style = load::style(&args.style)?;
-    let model = DecelerationModelKind::for_vehicle(
+    let planner = load::planner(
         &vehicle,
+        &args.style,
         args.coast_mode.into(),
         args.regen_model.into(),
-    );
-    let planner =
-        Planner::new(&vehicle, style, model).context("cannot plan with this vehicle and style")?;
+    )?;
     let settings = BuildSettings {
         advisor: AdvisorSettings {
             preview_s: args.preview_s,

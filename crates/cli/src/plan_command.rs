@@ -5,7 +5,7 @@ use std::io::{self, Write};
 use anyhow::{Context, Result};
 use rtdas_horizon::units::mps_to_kmh;
 use rtdas_horizon::Horizon;
-use rtdas_planner::{DecelerationModelKind, Plan, Planner};
+use rtdas_planner::Plan;
 use serde::Serialize;
 
 use crate::cli::{PlanArgs, PlanFormat};
@@ -28,14 +28,12 @@ struct PlanOutput<'a> {
 pub fn run(args: &PlanArgs) -> Result<()> {
     let (horizon, routed) = horizon_source::horizon(args.horizon.as_deref(), &args.map)?;
     let vehicle = load::vehicle(&args.vehicle)?;
-    let style = load::style(&args.style)?;
-    let model = DecelerationModelKind::for_vehicle(
+    let planner = load::planner(
         &vehicle,
+        &args.style,
         args.coast_mode.into(),
         args.regen_model.into(),
-    );
-    let planner =
-        Planner::new(&vehicle, style, model).context("cannot plan with this vehicle and style")?;
+    )?;
     let plan = planner.plan(&horizon);
     if let Some(path) = &args.plot {
         plot_profile::draw(path, &horizon, &plan, &vehicle.name)
