@@ -103,13 +103,6 @@ impl CanAdvisor {
                     self.told = Told::Horizon { revision };
                     self.advisor.handle(&Event::Horizon { now_s, path: &path })
                 }
-                Err(why) if self.told == Told::Unavailable => {
-                    let reason = why.to_string();
-                    self.advisor.handle(&Event::HorizonUnavailable {
-                        now_s,
-                        reason: &reason,
-                    })
-                }
                 Err(why) => {
                     self.told = Told::Unavailable;
                     let reason = why.to_string();
