@@ -19,6 +19,7 @@ use crate::rtdas_driver::{RtdasDriver, RtdasSettings};
 use crate::simulation::{SettingsError, Simulation, SimulationSettings};
 use crate::speed_target::{StopSettings, TraceFollower};
 use crate::totals::SimulationReport;
+use crate::trace::{Trace, TraceSample};
 
 /// Why a comparison could not be run.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -132,12 +133,15 @@ pub struct Comparison {
     pub holding_time_s: f64,
     /// Per release point.
     pub events: Vec<ComparisonEvent>,
+    /// The baseline run, step by step (not serialised: `--trace` writes it as CSV).
+    #[serde(skip)]
+    pub baseline_trace: Trace,
+    /// The RTDAS run, step by step (not serialised).
+    #[serde(skip)]
+    pub rtdas_trace: Trace,
 }
 
-/// Cumulative (position m, time s, fuel J) after each step.
-type Track = Vec<(f64, f64, f64)>;
-
-/// Runs `driver` to the end; returns the report, the track, the driver and the largest
+/// Runs `driver` to the end; returns the report, the trace, the driver and the largest
 /// deceleration over the steps where `advising` says the driver followed advice.
 fn drive<D: Driver>(
     vehicle: &Vehicle,
@@ -146,10 +150,12 @@ fn drive<D: Driver>(
     settings: &ComparisonSettings,
     run: &'static str,
     advising: impl Fn(&D) -> bool,
-) -> Result<(SimulationReport, Track, D, f64), ComparisonError> {
+) -> Result<(SimulationReport, Trace, D, f64), ComparisonError> {
     let mut advised_max_deceleration_mps2 = 0.0_f64;
     let mut simulation = Simulation::new(vehicle, Road::new(horizon), driver, settings.simulation)?;
-    let mut track = vec![(0.0, 0.0, 0.0)];
+    let mut trace = Trace {
+        samples: vec![TraceSample::start(settings.simulation.initial_speed_mps)],
+    };
     while !simulation.finished() {
         if simulation.state().time_s >= settings.max_time_s {
             return Err(ComparisonError::Unfinished {
@@ -163,39 +169,17 @@ fn drive<D: Driver>(
             advised_max_deceleration_mps2 =
                 advised_max_deceleration_mps2.max(-record.acceleration_mps2);
         }
-        track.push((
-            record.end.position_m,
-            record.end.time_s,
-            simulation.totals().fuel_j,
-        ));
+        trace
+            .samples
+            .push(TraceSample::after(&record, simulation.totals()));
     }
     let report = simulation.report();
     Ok((
         report,
-        track,
+        trace,
         simulation.into_driver(),
         advised_max_deceleration_mps2,
     ))
-}
-
-/// Time and fuel when the car first reaches `offset_m` (linear within the step), and the
-/// speed there from the neighbouring samples.
-fn at_offset(track: &Track, offset_m: f64) -> (f64, f64) {
-    let index = track.partition_point(|&(x, _, _)| x < offset_m);
-    if index == 0 {
-        return (track[0].1, track[0].2);
-    }
-    let Some(&(x1, t1, f1)) = track.get(index) else {
-        let &(_, t, f) = track.last().unwrap_or(&(0.0, 0.0, 0.0));
-        return (t, f);
-    };
-    let (x0, t0, f0) = track[index - 1];
-    let fraction = if x1 > x0 {
-        (offset_m - x0) / (x1 - x0)
-    } else {
-        1.0
-    };
-    (t0 + fraction * (t1 - t0), f0 + fraction * (f1 - f0))
 }
 
 /// Runs the baseline and the RTDAS driver on `horizon` and compares them.
@@ -214,7 +198,7 @@ pub fn compare(
             PidGains::default(),
         )
     };
-    let (baseline, baseline_track, _, _) = drive(
+    let (baseline, baseline_trace, _, _) = drive(
         vehicle,
         horizon,
         baseline_driver(),
@@ -231,7 +215,7 @@ pub fn compare(
         PlanAdvisor::new(&plan, settings.advisor_lead_s),
         rtdas_settings,
     );
-    let (rtdas, rtdas_track, driver, advised_max_deceleration_mps2) = drive(
+    let (rtdas, rtdas_trace, driver, advised_max_deceleration_mps2) = drive(
         vehicle,
         horizon,
         driver,
@@ -246,11 +230,14 @@ pub fn compare(
         .iter()
         .enumerate()
         .map(|(index, release)| {
-            let (tb0, fb0) = at_offset(&baseline_track, release.offset_m);
-            let (tb1, fb1) = at_offset(&baseline_track, release.critical_offset_m);
-            let (tr0, fr0) = at_offset(&rtdas_track, release.offset_m);
-            let (tr1, fr1) = at_offset(&rtdas_track, release.critical_offset_m);
-            let arrival_mps = arrival_speed_mps(&rtdas_track, release.critical_offset_m);
+            let (tb0, fb0) = baseline_trace.time_and_fuel_at(release.offset_m);
+            let (tb1, fb1) = baseline_trace.time_and_fuel_at(release.critical_offset_m);
+            let (tr0, fr0) = rtdas_trace.time_and_fuel_at(release.offset_m);
+            let (tr1, fr1) = rtdas_trace.time_and_fuel_at(release.critical_offset_m);
+            let arrival_mps = rtdas_trace.arrival_speed_mps(
+                release.critical_offset_m,
+                StopSettings::default().tolerance_m,
+            );
             ComparisonEvent {
                 release_offset_m: release.offset_m,
                 critical_offset_m: release.critical_offset_m,
@@ -275,27 +262,7 @@ pub fn compare(
         advised_max_deceleration_mps2,
         holding_time_s: driver.holding_time_s(),
         events,
+        baseline_trace,
+        rtdas_trace,
     })
-}
-
-/// Speed of a run at a critical point, m/s: the lowest mean step speed from the stop
-/// tolerance before it up to the step that crosses it (0 for a car that stood there).
-fn arrival_speed_mps(track: &Track, offset_m: f64) -> f64 {
-    let from_m = offset_m - StopSettings::default().tolerance_m;
-    let first = track.partition_point(|&(x, _, _)| x < from_m).max(1);
-    let mut lowest = f64::INFINITY;
-    for index in first..track.len() {
-        let ((x0, t0, _), (x1, t1, _)) = (track[index - 1], track[index]);
-        if t1 > t0 {
-            lowest = lowest.min((x1 - x0) / (t1 - t0));
-        }
-        if x1 >= offset_m {
-            break;
-        }
-    }
-    if lowest.is_finite() {
-        lowest
-    } else {
-        0.0
-    }
 }

@@ -35,6 +35,7 @@ pub mod rtdas_driver;
 pub mod simulation;
 pub mod speed_target;
 pub mod totals;
+pub mod trace;
 
 pub use crate::advisor::{Advice, Advisor, PlanAdvisor};
 pub use crate::baseline::{human_trace, HumanDriverSettings};
@@ -56,3 +57,4 @@ pub use crate::simulation::{
 };
 pub use crate::speed_target::{CycleReplay, StopSettings, TraceFollower};
 pub use crate::totals::{SimulationReport, Totals};
+pub use crate::trace::{Trace, TraceSample};
