@@ -263,10 +263,12 @@ impl Advisor {
                 ),
             );
         }
+        let braking = matches!(self.current, Advisory::BrakeNeeded(_));
         self.profile.advise(
             now_s,
             x,
             speed_mps,
+            braking,
             &self.settings,
             self.planner.style().reaction_time_s,
             &mut self.cursor,

@@ -40,7 +40,12 @@
 //!   critical point's kind, distance and speed, and the arrival speed there.
 //! * `brake_needed`: on a coast or regen stretch the vehicle is faster than the profile by
 //!   more than `brake_margin_mps` (its coasting curve stays above the profile to the
-//!   target), or on a brake stretch it is at or above the profile.
+//!   target), or on a brake stretch it is at or above the profile. Once raised it holds
+//!   until the vehicle is `brake_hysteresis_mps` below those thresholds, so a driver braking
+//!   along the profile sees one message, not a flicker with a due `release_gas` (on the
+//!   Andorra la Vella - Pas de la Casa replay of the ICE car: 158 episodes shorter than 1 s
+//!   between two `brake_needed` without it, 6 with it, each a short cruise between two
+//!   brake stretches).
 //! * `clear`: nothing within the preview.
 //! * `no_advice` with a reason ([`NoAdviceReason`]): no data yet, the source has no
 //!   horizon, the position is stale (older than `stale_after_s` on the events' clock),

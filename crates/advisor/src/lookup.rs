@@ -101,12 +101,15 @@ impl PathProfile {
         (end, info)
     }
 
-    /// The advice at path offset `x` with speed `v` (both valid, `x` inside the horizon).
+    /// The advice at path offset `x` with speed `v` (both valid, `x` inside the horizon);
+    /// `braking` says whether `brake_needed` holds from the last update (the hysteresis).
+    #[allow(clippy::too_many_arguments)]
     pub(crate) fn advise(
         &self,
         time_s: f64,
         x: f64,
         v: f64,
+        braking: bool,
         settings: &AdvisorSettings,
         reaction_time_s: f64,
         cursor: &mut usize,
@@ -131,9 +134,16 @@ impl PathProfile {
         let profile_sq = self.speed_sq_at(index, x);
         let profile_mps = profile_sq.max(0.0).sqrt();
         let v_sq = v * v;
+        let hysteresis_mps = if braking {
+            settings.brake_hysteresis_mps
+        } else {
+            0.0
+        };
         let brake = match here.mode {
-            ProfileMode::Coast | ProfileMode::Regen => v > profile_mps + settings.brake_margin_mps,
-            ProfileMode::Brake => v >= profile_mps,
+            ProfileMode::Coast | ProfileMode::Regen => {
+                v > profile_mps + settings.brake_margin_mps - hysteresis_mps
+            }
+            ProfileMode::Brake => v >= profile_mps - hysteresis_mps,
             ProfileMode::Cruise => false,
         };
         if brake {

@@ -16,18 +16,25 @@ pub struct AdvisorSettings {
     /// than this needs the brakes (releasing the pedal keeps it above the profile all the
     /// way to the target), m/s.
     pub brake_margin_mps: f64,
+    /// Once `brake_needed` is raised it holds until the vehicle is this much below the
+    /// speed that raised it, m/s: a driver braking along the profile, a little above it one
+    /// update and a little below the next, keeps one message instead of a flicker between
+    /// `brake_needed` and a due `release_gas`.
+    pub brake_hysteresis_mps: f64,
 }
 
 impl Default for AdvisorSettings {
     /// An 8 s preview (about 200 m at 90 km/h: the message comes a few seconds before it is
     /// due, the reaction time being 1 s in the built-in styles), a position stale after 2 s
     /// (the figure; ADASIS v2 POSITION messages come at 5-10 Hz), and a brake
-    /// margin of 1 m/s (3.6 km/h, about the spread of a speedometer reading).
+    /// margin of 1 m/s (3.6 km/h, about the spread of a speedometer reading) with a
+    /// hysteresis of the same 1 m/s.
     fn default() -> Self {
         AdvisorSettings {
             preview_s: 8.0,
             stale_after_s: 2.0,
             brake_margin_mps: 1.0,
+            brake_hysteresis_mps: 1.0,
         }
     }
 }
@@ -46,7 +53,7 @@ pub struct SettingsError {
 
 impl AdvisorSettings {
     /// Checks every value: finite, `preview_s` and `stale_after_s` above 0,
-    /// `brake_margin_mps` at least 0.
+    /// `brake_margin_mps` and `brake_hysteresis_mps` at least 0.
     pub fn validate(&self) -> Result<(), SettingsError> {
         let positive = [
             ("preview_s", self.preview_s),
@@ -61,12 +68,18 @@ impl AdvisorSettings {
                 });
             }
         }
-        if !(self.brake_margin_mps.is_finite() && self.brake_margin_mps >= 0.0) {
-            return Err(SettingsError {
-                name: "brake_margin_mps",
-                value: self.brake_margin_mps,
-                problem: "must be a finite number, 0 or above",
-            });
+        let non_negative = [
+            ("brake_margin_mps", self.brake_margin_mps),
+            ("brake_hysteresis_mps", self.brake_hysteresis_mps),
+        ];
+        for (name, value) in non_negative {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(SettingsError {
+                    name,
+                    value,
+                    problem: "must be a finite number, 0 or above",
+                });
+            }
         }
         Ok(())
     }

@@ -313,16 +313,43 @@ fn a_steep_descent_brakes_at_the_comfortable_rate() {
         Expected::Brake,
         "on the brake stretch",
     );
-    check(
-        &mut advisor,
-        0.3,
-        x,
-        profile_mps - 0.5,
+    // Just below it, braking along the profile: the brake message holds (hysteresis)
+    // instead of flickering to a due release_gas; clearly below it, the release comes back.
+    let hysteresis_mps = AdvisorSettings::default().brake_hysteresis_mps;
+    let reaction_time_s = DriverStyle::normal().reaction_time_s;
+    let below = |drop_mps: f64| {
+        let speed_mps = profile_mps - drop_mps;
+        let distance_m = (profile_mps * profile_mps - speed_mps * speed_mps) / (2.0 * braking_mps2);
         Expected::Release {
-            distance_m: (profile_mps * profile_mps - (profile_mps - 0.5f64).powi(2))
-                / (2.0 * braking_mps2),
-            due: true,
-        },
-        "below the brake stretch",
-    );
+            distance_m,
+            due: distance_m <= speed_mps * reaction_time_s,
+        }
+    };
+    let mut now_s = 0.3;
+    for (drop_mps, expected, label) in [
+        (0.3, Expected::Brake, "0.3 m/s below, braking"),
+        (0.0, Expected::Brake, "back at the profile"),
+        (
+            0.9 * hysteresis_mps,
+            Expected::Brake,
+            "within the hysteresis",
+        ),
+        (
+            1.5 * hysteresis_mps,
+            below(1.5 * hysteresis_mps),
+            "beyond the hysteresis",
+        ),
+        (0.5, below(0.5), "0.5 m/s below, not braking before"),
+        (0.0, Expected::Brake, "at the profile again"),
+    ] {
+        check(
+            &mut advisor,
+            now_s,
+            x,
+            profile_mps - drop_mps,
+            expected,
+            label,
+        );
+        now_s += 0.1;
+    }
 }
