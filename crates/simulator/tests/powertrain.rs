@@ -27,9 +27,8 @@ fn check(what: &str, measured: f64, expected: f64, tolerance: f64) {
 #[test]
 fn overrun_in_gear_matches_the_vehicle_crates_engine_braking() {
     for name in ["ice-compact", "fastsim-2012-ford-fusion"] {
-        // The vehicle crate's engine braking has no auxiliary load: compare without it.
-        let mut vehicle = vehicle(name);
-        vehicle.auxiliary_power_w = 0.0;
+        // Both include the auxiliary load the engine drives on overrun.
+        let vehicle = vehicle(name);
         let mut powertrain = IcePowertrain::new(&vehicle, DEFAULT_FULL_LOAD_KNEE_FRACTION);
         let top = vehicle.transmission.gear_ratios.len();
         for step in 0..=130 {

@@ -1,5 +1,7 @@
 //! The whole vehicle and the longitudinal forces the planner and simulator need.
 
+use rtdas_horizon::units::rpm_to_rad_per_s;
+
 use crate::body::Body;
 use crate::electric_machine::{Battery, ElectricMachine};
 use crate::engine::Engine;
@@ -101,16 +103,19 @@ impl Vehicle {
     }
 
     /// Engine braking when coasting in gear with fuel cut off at `speed_mps`: the engine's
-    /// motoring torque at the coasting gear's engine speed, through the gear, with the
-    /// transmission losses added (the wheels drive the engine). `None` below the speed
-    /// at which first gear reaches the downshift speed: the clutch opens there.
+    /// motoring torque at the coasting gear's engine speed plus the auxiliary load it still
+    /// drives (`P_aux / omega`: the alternator turns with the engine whether it burns fuel
+    /// or not), through the gear, with the transmission losses added (the wheels drive the
+    /// engine). `None` below the speed at which first gear reaches the downshift speed: the
+    /// clutch opens there.
     pub fn engine_braking(&self, speed_mps: f64) -> Option<EngineBraking> {
         let radius_m = self.body.wheel_radius_m;
         let gear = self.transmission.coasting_gear(speed_mps, radius_m)?;
         let engine_speed_rpm = self
             .transmission
             .input_speed_rpm(gear.index, speed_mps, radius_m);
-        let torque_nm = self.engine.drag_torque_at_nm(engine_speed_rpm);
+        let torque_nm = self.engine.drag_torque_at_nm(engine_speed_rpm)
+            + self.auxiliary_power_w / rpm_to_rad_per_s(engine_speed_rpm);
         let force_n = torque_nm * gear.total_ratio / (radius_m * self.transmission.efficiency);
         let effective_mass_kg = self.effective_mass_kg()
             + self

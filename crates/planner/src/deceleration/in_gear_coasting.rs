@@ -10,8 +10,8 @@ use crate::mode::ProfileMode;
 
 /// In-gear coasting: the gear is the highest one whose engine speed stays at or above the
 /// downshift speed ([`rtdas_vehicle::Transmission::coasting_gear`]); the engine's drag
-/// torque (linear between the points of its curve) acts through it with the transmission
-/// losses; engine (and, for a hybrid, machine) inertia add to the effective mass. Below the
+/// torque (linear between the points of its curve) and the auxiliary load it drives
+/// (`P_aux / omega`) act through it with the transmission losses; engine (and, for a hybrid, machine) inertia add to the effective mass. Below the
 /// speed at which first gear falls under the downshift speed the clutch opens and the car
 /// coasts in neutral.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
@@ -50,7 +50,9 @@ impl InGearCoasting {
                     effective_mass_kg: braking.effective_mass_kg,
                     constant_force_n: torque_at_zero_nm * wheel_force_per_nm,
                     quadratic_n_s2_per_m2: vehicle.air_drag_constant(),
-                    power_w: 0.0,
+                    // The auxiliary load on the engine, P_aux / omega at the engine, is
+                    // P_aux / (V eta) at the wheels whatever the gear.
+                    power_w: vehicle.auxiliary_power_w / transmission.efficiency,
                     linear_n_s_per_m: torque_per_rpm * rpm_per_mps * wheel_force_per_nm,
                     mode: ProfileMode::Coast,
                 }
