@@ -5,11 +5,6 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 use rtdas_horizon::RoadForm;
-use rtdas_map::dem::{ElevationModel, SrtmTile};
-use rtdas_map::named_routes::parse_routes;
-use rtdas_map::osm::import_pbf;
-use rtdas_map::route_horizon::{build_route_horizon, RouteHorizonConfig};
-use rtdas_map::routing::{LatLon, Router};
 use rtdas_planner::critical_points::find_critical_points;
 use rtdas_planner::envelope::SpeedEnvelope;
 use rtdas_planner::style::DriverStyle;
@@ -33,35 +28,9 @@ fn rtdas(args: &[&str]) -> (bool, String, String) {
 
 #[test]
 fn every_roundabout_on_the_named_routes_makes_a_critical_point() {
-    let root = repo();
-    let network =
-        import_pbf(&std::fs::read(root.join("data/osm/andorra-latest.osm.pbf")).expect("osm"))
-            .expect("import");
-    let mut elevation = ElevationModel::new();
-    let tile = std::fs::read(root.join("data/dem/N42E001.hgt.zip")).expect("dem");
-    elevation.add(SrtmTile::from_file_bytes("N42E001.hgt.zip", &tile).expect("tile"));
-    let routes =
-        parse_routes(&std::fs::read_to_string(root.join("data/routes.toml")).expect("routes"))
-            .expect("valid");
-    let router = Router::new(&network);
     let style = DriverStyle::normal();
     let mut entries_seen = 0;
-    for named in routes {
-        let vias: Vec<LatLon> = named
-            .via_deg
-            .iter()
-            .map(|&(lat, lon)| LatLon::new(lat, lon))
-            .collect();
-        let route = router
-            .route(
-                LatLon::new(named.from_deg.0, named.from_deg.1),
-                LatLon::new(named.to_deg.0, named.to_deg.1),
-                &vias,
-            )
-            .expect(&named.name);
-        let horizon = build_route_horizon(&route, &elevation, &RouteHorizonConfig::default())
-            .expect(&named.name)
-            .horizon;
+    for (name, horizon) in rtdas_test_support::bundled_route_horizons(&[]) {
         let envelope = SpeedEnvelope::build(&horizon, &style);
         let critical = find_critical_points(&horizon, &style, &envelope);
         let segments = horizon.segments();
@@ -78,8 +47,7 @@ fn every_roundabout_on_the_named_routes_makes_a_critical_point() {
                     .iter()
                     .any(|point| (point.offset_m - offset_m).abs() < 1.0
                         && point.speed_mps <= style.roundabout_speed_mps),
-                "{}: no critical point at the roundabout entry at {offset_m:.0} m",
-                named.name
+                "{name}: no critical point at the roundabout entry at {offset_m:.0} m"
             );
         }
     }

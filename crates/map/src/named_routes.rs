@@ -16,6 +16,9 @@
 use rtdas_horizon::{key_path, FileError};
 use serde::Deserialize;
 
+use crate::route::Route;
+use crate::routing::{LatLon, Router, RoutingError};
+
 /// Value of the `format` key of a routes file.
 pub const ROUTES_FORMAT_NAME: &str = "rtdas-routes";
 
@@ -32,6 +35,16 @@ pub struct NamedRoute {
     pub to_deg: (f64, f64),
     /// Points to pass on the way, in order, degrees.
     pub via_deg: Vec<(f64, f64)>,
+}
+
+impl NamedRoute {
+    /// The route over `router`'s network from origin through the via points to the
+    /// destination.
+    pub fn route(&self, router: &Router<'_>) -> Result<Route, RoutingError> {
+        let position = |(lat, lon): (f64, f64)| LatLon::new(lat, lon);
+        let vias: Vec<LatLon> = self.via_deg.iter().copied().map(position).collect();
+        router.route(position(self.from_deg), position(self.to_deg), &vias)
+    }
 }
 
 /// Why a routes file was rejected: the shared [`FileError`] of rtdas's files, naming the

@@ -9,11 +9,6 @@ use rtdas_adasis::curvature;
 use rtdas_adasis::provider::mapping::TURN_ANGLE_STEP_DEG;
 use rtdas_adasis::{Provider, TimedFrame, VehicleState};
 use rtdas_horizon::{Horizon, PathHorizon, PointKind};
-use rtdas_map::dem::{ElevationModel, SrtmTile};
-use rtdas_map::named_routes::parse_routes;
-use rtdas_map::osm::import_pbf;
-use rtdas_map::route_horizon::{build_route_horizon, RouteHorizonConfig};
-use rtdas_map::routing::{LatLon, Router};
 
 /// The repository root.
 pub fn repo() -> PathBuf {
@@ -23,38 +18,7 @@ pub fn repo() -> PathBuf {
 /// The horizon of every route of `data/routes.toml`, by name, built like the map and CLI
 /// tests build them (bundled OSM extract and SRTM tile, default settings).
 pub fn route_horizons() -> Vec<(String, Horizon)> {
-    let root = repo();
-    let network =
-        import_pbf(&std::fs::read(root.join("data/osm/andorra-latest.osm.pbf")).expect("osm"))
-            .expect("import");
-    let mut elevation = ElevationModel::new();
-    let tile = std::fs::read(root.join("data/dem/N42E001.hgt.zip")).expect("dem");
-    elevation.add(SrtmTile::from_file_bytes("N42E001.hgt.zip", &tile).expect("tile"));
-    let routes =
-        parse_routes(&std::fs::read_to_string(root.join("data/routes.toml")).expect("routes"))
-            .expect("valid routes file");
-    let router = Router::new(&network);
-    routes
-        .into_iter()
-        .map(|named| {
-            let vias: Vec<LatLon> = named
-                .via_deg
-                .iter()
-                .map(|&(lat, lon)| LatLon::new(lat, lon))
-                .collect();
-            let route = router
-                .route(
-                    LatLon::new(named.from_deg.0, named.from_deg.1),
-                    LatLon::new(named.to_deg.0, named.to_deg.1),
-                    &vias,
-                )
-                .expect(&named.name);
-            let horizon = build_route_horizon(&route, &elevation, &RouteHorizonConfig::default())
-                .expect(&named.name)
-                .horizon;
-            (named.name, horizon)
-        })
-        .collect()
+    rtdas_test_support::bundled_route_horizons(&[])
 }
 
 /// The frames of a provider driving the whole route at `speed_mps` (states at 10 Hz from

@@ -56,41 +56,9 @@ pub fn mountain_road_replay() -> Replay {
 /// The horizon of a named route of `data/routes.toml` on the bundled Andorra extract and
 /// SRTM tile.
 pub fn andorra_route_horizon(name: &str) -> Horizon {
-    use rtdas_map::dem::{ElevationModel, SrtmTile};
-    use rtdas_map::named_routes::parse_routes;
-    use rtdas_map::osm::import_pbf;
-    use rtdas_map::route_horizon::{build_route_horizon, RouteHorizonConfig};
-    use rtdas_map::routing::{LatLon, Router};
-    let read = |path: &str| {
-        std::fs::read(root().join(path)).unwrap_or_else(|error| panic!("{path}: {error}"))
-    };
-    let network = import_pbf(&read("data/osm/andorra-latest.osm.pbf")).expect("import");
-    let mut elevation = ElevationModel::new();
-    elevation.add(
-        SrtmTile::from_file_bytes("N42E001.hgt.zip", &read("data/dem/N42E001.hgt.zip"))
-            .expect("tile"),
-    );
-    let routes_text = String::from_utf8(read("data/routes.toml")).expect("utf-8");
-    let routes = parse_routes(&routes_text).expect("routes");
-    let named = routes
-        .iter()
-        .find(|route| route.name == name)
-        .unwrap_or_else(|| panic!("no route {name} in data/routes.toml"));
-    let vias: Vec<LatLon> = named
-        .via_deg
-        .iter()
-        .map(|&(lat, lon)| LatLon::new(lat, lon))
-        .collect();
-    let route = Router::new(&network)
-        .route(
-            LatLon::new(named.from_deg.0, named.from_deg.1),
-            LatLon::new(named.to_deg.0, named.to_deg.1),
-            &vias,
-        )
-        .expect(name);
-    build_route_horizon(&route, &elevation, &RouteHorizonConfig::default())
-        .expect(name)
-        .horizon
+    rtdas_test_support::bundled_route_horizons(&[name])
+        .remove(0)
+        .1
 }
 
 /// The replay of the compact's advised drive over a named Andorra route.
