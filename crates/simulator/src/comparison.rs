@@ -52,6 +52,8 @@ pub struct ComparisonSettings {
     pub style: DriverStyle,
     /// Coasting mode of a conventional car.
     pub coast_mode: CoastMode,
+    /// Deceleration model of a hybrid's plan (default [`RegenModel::Exact`]).
+    pub regen_model: RegenModel,
     /// The baseline driver.
     pub human: HumanDriverSettings,
     /// The driver in RTDAS mode (its `coast_mode` is replaced by the one above).
@@ -67,7 +69,9 @@ pub struct ComparisonSettings {
 impl ComparisonSettings {
     /// Defaults for `style`: neutral coasting, the default human driver, an RTDAS driver
     /// whose deceleration limit is the larger of the vehicle's cap and the style's
-    /// comfortable braking plus 0.5 m/s^2 of room to correct towards the profile, the
+    /// comfortable braking plus 0.5 m/s^2 of room to correct towards the profile (on a
+    /// hybrid's regeneration stretches the vehicle's cap itself), the exact regeneration
+    /// model for a hybrid's plan, the
     /// seed's trigger (no lead), 0.1 s steps, 3 hours per run.
     pub fn new(vehicle: &Vehicle, style: DriverStyle) -> Self {
         let rtdas = RtdasSettings {
@@ -75,11 +79,13 @@ impl ComparisonSettings {
                 .max_deceleration_mps2
                 .max(style.comfortable_braking_mps2)
                 + 0.5,
+            regen_max_deceleration_mps2: vehicle.max_deceleration_mps2,
             ..RtdasSettings::default()
         };
         ComparisonSettings {
             style,
             coast_mode: CoastMode::Neutral,
+            regen_model: RegenModel::Exact,
             human: HumanDriverSettings::default(),
             rtdas,
             advisor_lead_s: 0.0,
@@ -120,8 +126,11 @@ pub struct Comparison {
     pub baseline: SimulationReport,
     /// With advice.
     pub rtdas: SimulationReport,
-    /// Fuel saved, percent of the baseline's.
+    /// Fuel saved, percent of the baseline's: of the fuel corrected for the change in state
+    /// of charge (the raw fuel for a conventional car, whose correction is nil).
     pub savings_percent: f64,
+    /// Raw fuel saved, percent, without the state-of-charge correction.
+    pub raw_savings_percent: f64,
     /// Extra trip time with advice, s.
     pub time_loss_s: f64,
     /// Release points given as advice.
@@ -154,7 +163,10 @@ fn drive<D: Driver>(
     let mut advised_max_deceleration_mps2 = 0.0_f64;
     let mut simulation = Simulation::new(vehicle, Road::new(horizon), driver, settings.simulation)?;
     let mut trace = Trace {
-        samples: vec![TraceSample::start(settings.simulation.initial_speed_mps)],
+        samples: vec![TraceSample {
+            state_of_charge: simulation.state_of_charge(),
+            ..TraceSample::start(settings.simulation.initial_speed_mps)
+        }],
     };
     while !simulation.finished() {
         if simulation.state().time_s >= settings.max_time_s {
@@ -188,7 +200,8 @@ pub fn compare(
     horizon: &Horizon,
     settings: &ComparisonSettings,
 ) -> Result<Comparison, ComparisonError> {
-    let model = DecelerationModelKind::for_vehicle(vehicle, settings.coast_mode, RegenModel::Exact);
+    let model =
+        DecelerationModelKind::for_vehicle(vehicle, settings.coast_mode, settings.regen_model);
     let planner = Planner::new(vehicle, settings.style.clone(), model)?;
     let plan = planner.plan(horizon);
     let trace = human_trace(horizon, &settings.style, &settings.human)?;
@@ -254,7 +267,8 @@ pub fn compare(
         .collect();
     Ok(Comparison {
         model: model.name(),
-        savings_percent: (1.0 - rtdas.fuel.fuel_j / baseline.fuel.fuel_j) * 100.0,
+        savings_percent: (1.0 - rtdas.soc_corrected_fuel_j / baseline.soc_corrected_fuel_j) * 100.0,
+        raw_savings_percent: (1.0 - rtdas.fuel.fuel_j / baseline.fuel.fuel_j) * 100.0,
         time_loss_s: rtdas.time_s - baseline.time_s,
         baseline,
         rtdas,

@@ -27,6 +27,9 @@ pub struct DriverView {
     pub mass_kg: f64,
     /// Effective mass with the clutch open (neutral), kg.
     pub neutral_mass_kg: f64,
+    /// Whether the brake pedal regenerates first (a hybrid: the pedal is a deceleration
+    /// demand, the machine serves what it can, the friction brakes the rest).
+    pub regenerates: bool,
 }
 
 /// The driver's controls for one step.

@@ -54,6 +54,16 @@ impl EngineModel {
     /// The engine of `vehicle`, with full-load torque flat up to `knee_fraction` of the
     /// maximum speed.
     pub fn new(vehicle: &Vehicle, knee_fraction: f64) -> Self {
+        EngineModel::with_auxiliary_power(vehicle, knee_fraction, vehicle.auxiliary_power_w)
+    }
+
+    /// The engine of `vehicle` driving `auxiliary_power_w` of auxiliaries (0 for a hybrid,
+    /// whose auxiliaries draw on the traction battery).
+    pub fn with_auxiliary_power(
+        vehicle: &Vehicle,
+        knee_fraction: f64,
+        auxiliary_power_w: f64,
+    ) -> Self {
         let engine = &vehicle.engine;
         let curve = &engine.drag_torque_nm;
         let drag_torque_nm = Curve::new(
@@ -70,7 +80,7 @@ impl EngineModel {
             inertia_kg_m2: engine.inertia_kg_m2,
             knee_speed_rad_per_s: knee_fraction * max_speed_rad_per_s,
             drag_torque_nm,
-            auxiliary_power_w: vehicle.auxiliary_power_w,
+            auxiliary_power_w,
             fuel: match &engine.fuel_model {
                 FuelModel::Willans {
                     indicated_efficiency,
@@ -119,5 +129,16 @@ impl EngineModel {
     /// Fuel power at idle with the clutch open (the engine drives only the auxiliaries), W.
     pub fn idle_fuel_power_w(&self) -> f64 {
         self.fuel_power_w(self.idle_speed_rad_per_s, 0.0)
+    }
+
+    /// Marginal efficiency, fuel power per extra shaft power: the Willans line's indicated
+    /// efficiency; for the power-fraction model the curve's peak (its best case).
+    pub fn marginal_efficiency(&self) -> f64 {
+        match &self.fuel {
+            Fuel::Willans { inverse_efficiency } => 1.0 / inverse_efficiency,
+            Fuel::PowerFraction { efficiency } => {
+                efficiency.y().iter().copied().fold(0.0, f64::max)
+            }
+        }
     }
 }

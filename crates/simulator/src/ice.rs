@@ -50,6 +50,15 @@ pub struct PowertrainOutput {
     pub fuel_cut: bool,
     /// Power lost in the gearbox and clutch, W (non-negative).
     pub driveline_loss_w: f64,
+    /// Whether the engine runs (idling, firing or turned with fuel cut off); a hybrid
+    /// stops it when declutched.
+    pub engine_on: bool,
+    /// Electric machine torque at the gearbox input, Nm (negative: generating; 0 for a
+    /// conventional car).
+    pub machine_torque_nm: f64,
+    /// Braking force of regeneration at the wheels, N (positive, opposing motion; part of
+    /// the brake demand served by the machine instead of the friction brakes).
+    pub regen_force_n: f64,
 }
 
 /// Parameters and state of an ICE powertrain.
@@ -131,6 +140,9 @@ impl IcePowertrain {
                 clutch,
                 fuel_cut: false,
                 driveline_loss_w: 0.0,
+                engine_on: true,
+                machine_torque_nm: 0.0,
+                regen_force_n: 0.0,
             },
             Clutch::Slipping => {
                 let torque_nm = accelerator * engine.full_load_torque_nm(idle);
@@ -145,6 +157,9 @@ impl IcePowertrain {
                     fuel_cut: false,
                     driveline_loss_w: torque_nm * idle
                         - gearbox.wheel_force_n(gear, torque_nm) * speed_mps,
+                    engine_on: true,
+                    machine_torque_nm: 0.0,
+                    regen_force_n: 0.0,
                 }
             }
             Clutch::Closed => {
@@ -169,6 +184,9 @@ impl IcePowertrain {
                     clutch,
                     fuel_cut: accelerator <= 0.0,
                     driveline_loss_w: torque_nm * omega - wheel_force_n * speed_mps,
+                    engine_on: true,
+                    machine_torque_nm: 0.0,
+                    regen_force_n: 0.0,
                 }
             }
         }

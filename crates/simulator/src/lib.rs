@@ -18,6 +18,7 @@
 
 pub mod advisor;
 pub mod baseline;
+pub mod battery;
 pub mod coast_down;
 pub mod comparison;
 pub mod cycle;
@@ -25,11 +26,15 @@ pub mod cycle_csv;
 pub mod cycle_error;
 pub mod distance_trace;
 pub mod driver;
+pub mod electric_drive;
+pub mod energy_management;
 pub mod engine_model;
 pub mod fastsim;
 pub mod fuel_figures;
 pub mod gearbox;
+pub mod hybrid;
 pub mod ice;
+pub mod powertrain;
 pub mod road;
 pub mod rtdas_driver;
 pub mod simulation;
@@ -39,6 +44,7 @@ pub mod trace;
 
 pub use crate::advisor::{Advice, Advisor, PlanAdvisor};
 pub use crate::baseline::{human_trace, HumanDriverSettings};
+pub use crate::battery::BatteryState;
 pub use crate::coast_down::CoastDown;
 pub use crate::comparison::{
     compare, Comparison, ComparisonError, ComparisonEvent, ComparisonSettings,
@@ -48,8 +54,12 @@ pub use crate::cycle_csv::CycleLayout;
 pub use crate::cycle_error::{CycleError, CycleLocation, CycleProblem};
 pub use crate::distance_trace::{DistanceTrace, TraceError, TraceStop};
 pub use crate::driver::{Driver, DriverView, Pedals, PidDriver, PidGains, SpeedTarget, Target};
+pub use crate::electric_drive::ElectricDrive;
+pub use crate::energy_management::{EnergyManagement, SplitLimits, TorqueSplit};
 pub use crate::fastsim::{FastSimError, FastSimReport, FastSimVehicle};
 pub use crate::fuel_figures::FuelFigures;
+pub use crate::hybrid::{ElectricalStep, HybridPowertrain};
+pub use crate::powertrain::PowertrainModel;
 pub use crate::road::{cycle_horizon, Road, RoadLoads, RoadPoint};
 pub use crate::rtdas_driver::{RtdasDriver, RtdasSettings};
 pub use crate::simulation::{

@@ -9,6 +9,15 @@
 //! coasting slows the car more than the plan expects, the driver holds the profile speed
 //! with a little throttle until back on it. Otherwise, and for advice not followed, the
 //! baseline driver drives.
+//!
+//! A hybrid (seed ch. 6, "regenerative coasting"): on release the engine is declutched and
+//! its demand and the friction brakes' are zero; on the profile's regeneration stretches
+//! the controller follows the profile with the regenerative braking demand (the brake
+//! pedal, which the hybrid serves by regeneration first), proportional on the speed error
+//! with the profile's own deceleration as feed-forward, never asking for more than
+//! [`RtdasSettings::regen_max_deceleration_mps2`]; on brake stretches (regeneration cannot
+//! meet the critical speed) it brakes as the conventional car does, the machine taking what
+//! it can of that too.
 
 use rtdas_planner::{CoastMode, ProfileMode};
 
@@ -37,6 +46,9 @@ pub struct RtdasSettings {
     /// (default 1.5, the seed's cap and the vehicle files' `max_deceleration_mps2`; set it
     /// to the larger of the vehicle's cap and the style's comfortable braking).
     pub max_deceleration_mps2: f64,
+    /// Cap on the net deceleration the controller asks for on regeneration stretches, m/s^2
+    /// (default 1.5: the seed's cap, the vehicle files' `max_deceleration_mps2`).
+    pub regen_max_deceleration_mps2: f64,
     /// When coasting has slowed the car this much below the profile, m/s, the driver
     /// holds the profile speed with a little throttle (in gear) until back on it
     /// (default 0.5 km/h: a driver who keeps the advised speed within 1 km/h).
@@ -52,6 +64,7 @@ impl Default for RtdasSettings {
             profile_tolerance_mps: 0.15,
             brake_gain_per_s: 1.0,
             max_deceleration_mps2: 1.5,
+            regen_max_deceleration_mps2: 1.5,
             fall_behind_mps: 0.5 / 3.6,
         }
     }
@@ -190,7 +203,8 @@ impl<D: Driver, A: Advisor> Driver for RtdasDriver<D, A> {
                 target_speed_mps: Some(profile_speed_mps),
             };
         }
-        let neutral = self.settings.coast_mode == CoastMode::Neutral;
+        // A hybrid never coasts in neutral: its machine regenerates through the gearbox.
+        let neutral = self.settings.coast_mode == CoastMode::Neutral && !view.regenerates;
         let (released_force_n, mass_kg) = if neutral {
             (0.0, view.neutral_mass_kg)
         } else {
@@ -201,16 +215,30 @@ impl<D: Driver, A: Advisor> Driver for RtdasDriver<D, A> {
         // On a brake stretch, at least the constant deceleration that meets the critical
         // speed at the critical point (the profile's own end), so that the controller's lag
         // never carries the car over it too fast.
+        // On a regeneration stretch the same holds where even the regeneration cap cannot
+        // meet the critical speed any more (the car entered the stretch a little fast):
+        // the friction brakes add what the cap leaves, up to the braking limit.
         let remaining_m = critical_offset_m - view.position_m;
-        if mode == ProfileMode::Brake && remaining_m > 0.0 {
-            let needed_mps2 = (critical_speed_mps * critical_speed_mps
-                - view.speed_mps * view.speed_mps)
-                / (2.0 * remaining_m);
+        let needed_mps2 = if remaining_m > 0.0 {
+            (critical_speed_mps * critical_speed_mps - view.speed_mps * view.speed_mps)
+                / (2.0 * remaining_m)
+        } else {
+            f64::INFINITY
+        };
+        let regen_short =
+            mode == ProfileMode::Regen && needed_mps2 < -self.settings.regen_max_deceleration_mps2;
+        if mode == ProfileMode::Brake || regen_short {
             acceleration_mps2 = acceleration_mps2.min(needed_mps2);
         }
-        let acceleration_mps2 = acceleration_mps2.max(-self.settings.max_deceleration_mps2);
+        let cap_mps2 = if mode == ProfileMode::Regen && !regen_short {
+            self.settings.regen_max_deceleration_mps2
+        } else {
+            self.settings.max_deceleration_mps2
+        };
+        let acceleration_mps2 = acceleration_mps2.max(-cap_mps2);
         let wanted_n = mass_kg * acceleration_mps2 + view.road_load_n;
-        let brakes = mode == ProfileMode::Brake || -error_mps > self.settings.profile_tolerance_mps;
+        let brakes = matches!(mode, ProfileMode::Brake | ProfileMode::Regen)
+            || -error_mps > self.settings.profile_tolerance_mps;
         let brake = if brakes {
             ((released_force_n - wanted_n) / view.max_brake_force_n).clamp(0.0, 1.0)
         } else {

@@ -4,9 +4,14 @@
 use rtdas_vehicle::{Fuel, Vehicle};
 use thiserror::Error;
 
+use rtdas_vehicle::Powertrain;
+
 use crate::driver::{Driver, DriverView, Pedals};
+use crate::energy_management::EnergyManagement;
 use crate::engine_model::DEFAULT_FULL_LOAD_KNEE_FRACTION;
-use crate::ice::{IcePowertrain, PowertrainOutput};
+use crate::hybrid::{ElectricalStep, HybridPowertrain};
+use crate::ice::{Clutch, IcePowertrain, PowertrainOutput};
+use crate::powertrain::PowertrainModel;
 use crate::road::{Road, RoadLoads, RoadPoint};
 use crate::totals::{SimulationReport, Totals};
 
@@ -23,6 +28,8 @@ pub struct SimulationSettings {
     pub full_load_knee_fraction: f64,
     /// Speed at the start, m/s (default 0).
     pub initial_speed_mps: f64,
+    /// A hybrid's energy management (ignored for a conventional car).
+    pub energy_management: EnergyManagement,
 }
 
 impl Default for SimulationSettings {
@@ -32,6 +39,7 @@ impl Default for SimulationSettings {
             max_brake_deceleration_mps2: 9.0,
             full_load_knee_fraction: DEFAULT_FULL_LOAD_KNEE_FRACTION,
             initial_speed_mps: 0.0,
+            energy_management: EnergyManagement::default(),
         }
     }
 }
@@ -39,14 +47,6 @@ impl Default for SimulationSettings {
 /// Why a simulation could not be set up.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SettingsError {
-    /// The vehicle's powertrain is not simulated yet.
-    #[error(
-        "vehicle {vehicle:?} is a parallel hybrid: the simulator has only the conventional powertrain so far (simulating it without its electric machine would give wrong figures)"
-    )]
-    UnsupportedPowertrain {
-        /// Vehicle name.
-        vehicle: String,
-    },
     /// A setting is out of range.
     #[error("{name} = {value}: {problem}")]
     OutOfRange {
@@ -96,7 +96,41 @@ impl SimulationSettings {
             self.initial_speed_mps,
             self.initial_speed_mps >= 0.0,
             "must be at or above 0",
-        )
+        )?;
+        let ems = &self.energy_management;
+        check(
+            "energy_management.electric_only_max_power_w",
+            ems.electric_only_max_power_w,
+            ems.electric_only_max_power_w >= 0.0,
+            "must be at or above 0 W",
+        )?;
+        check(
+            "energy_management.engine_stop_fraction",
+            ems.engine_stop_fraction,
+            (0.0..=1.0).contains(&ems.engine_stop_fraction),
+            "must be in [0, 1]",
+        )?;
+        check(
+            "energy_management.electric_only_reserve",
+            ems.electric_only_reserve,
+            (0.0..1.0).contains(&ems.electric_only_reserve),
+            "must be in [0, 1)",
+        )?;
+        check(
+            "energy_management.max_load_point_shift_w",
+            ems.max_load_point_shift_w,
+            ems.max_load_point_shift_w >= 0.0,
+            "must be at or above 0 W",
+        )?;
+        if let Some(target) = ems.charge_target_state_of_charge {
+            check(
+                "energy_management.charge_target_state_of_charge",
+                target,
+                (0.0..=1.0).contains(&target),
+                "must be in [0, 1]",
+            )?;
+        }
+        Ok(())
     }
 }
 
@@ -126,15 +160,19 @@ pub struct StepRecord {
     pub brake_force_n: f64,
     /// Mean acceleration over the step, m/s^2.
     pub acceleration_mps2: f64,
+    /// The electrical side over the step (zero for a conventional car).
+    pub electrical: ElectricalStep,
+    /// The battery's state of charge at the end of the step (`None`: conventional car).
+    pub state_of_charge: Option<f64>,
 }
 
-/// A simulation of an ICE vehicle driven by `D` on a road.
+/// A simulation of a vehicle (conventional or parallel hybrid) driven by `D` on a road.
 #[derive(Debug, Clone)]
 pub struct Simulation<'r, D> {
     road: Road<'r>,
     road_hint: usize,
     loads: RoadLoads,
-    powertrain: IcePowertrain,
+    powertrain: PowertrainModel,
     driver: D,
     settings: SimulationSettings,
     max_brake_force_n: f64,
@@ -154,16 +192,39 @@ impl<'r, D: Driver> Simulation<'r, D> {
         settings: SimulationSettings,
     ) -> Result<Self, SettingsError> {
         settings.validate()?;
-        if vehicle.electric_machine().is_some() {
-            return Err(SettingsError::UnsupportedPowertrain {
-                vehicle: vehicle.name.clone(),
-            });
-        }
-        let mut powertrain = IcePowertrain::new(vehicle, settings.full_load_knee_fraction);
+        let mut powertrain = match &vehicle.powertrain {
+            Powertrain::Conventional => PowertrainModel::Conventional(IcePowertrain::new(
+                vehicle,
+                settings.full_load_knee_fraction,
+            )),
+            Powertrain::ParallelHybrid {
+                electric_machine,
+                battery,
+            } => {
+                let hybrid = HybridPowertrain::new(
+                    vehicle,
+                    electric_machine,
+                    battery,
+                    settings.full_load_knee_fraction,
+                    settings.energy_management,
+                    settings.time_step_s,
+                );
+                let target = hybrid.charge_target_state_of_charge;
+                if !(battery.min_state_of_charge..=battery.max_state_of_charge).contains(&target) {
+                    return Err(SettingsError::OutOfRange {
+                        name: "energy_management.charge_target_state_of_charge",
+                        value: target,
+                        problem: "must be within the battery's state-of-charge window",
+                    });
+                }
+                PowertrainModel::ParallelHybrid(hybrid)
+            }
+        };
         // Start in the gear the schedule settles on at the initial speed.
         for _ in 0..vehicle.transmission.gear_ratios.len() {
             powertrain.shift(settings.initial_speed_mps, 0.0);
         }
+        let powertrain_soc = powertrain.state_of_charge();
         Ok(Simulation {
             road,
             road_hint: 0,
@@ -179,7 +240,11 @@ impl<'r, D: Driver> Simulation<'r, D> {
                 speed_mps: settings.initial_speed_mps,
             },
             last_accelerator: 0.0,
-            totals: Totals::default(),
+            totals: Totals {
+                initial_state_of_charge: powertrain_soc,
+                final_state_of_charge: powertrain_soc,
+                ..Totals::default()
+            },
         })
     }
 
@@ -204,20 +269,33 @@ impl<'r, D: Driver> Simulation<'r, D> {
     }
 
     /// The powertrain (parameters and state).
-    pub fn powertrain(&self) -> &IcePowertrain {
+    pub fn powertrain(&self) -> &PowertrainModel {
         &self.powertrain
+    }
+
+    /// The battery's state of charge now, `None` for a conventional car.
+    pub fn state_of_charge(&self) -> Option<f64> {
+        self.powertrain.state_of_charge()
     }
 
     /// The report of the run so far.
     pub fn report(&self) -> SimulationReport {
-        self.totals.report(&self.fuel)
+        let mut report = self.totals.report(&self.fuel);
+        if let PowertrainModel::ParallelHybrid(hybrid) = &self.powertrain {
+            report.correct_for_state_of_charge(
+                self.totals.chemical_energy_j,
+                hybrid.fuel_per_chemical_j(),
+                &self.fuel,
+            );
+        }
+        report
     }
 
     /// What the driver perceives now.
     fn view(&self, road: RoadPoint) -> DriverView {
         let speed_mps = self.state.speed_mps;
-        let released = self.powertrain.evaluate(speed_mps, 0.0, false);
-        let full = self.powertrain.evaluate(speed_mps, 1.0, false);
+        let released = self.powertrain.evaluate(speed_mps, 0.0, 0.0, false);
+        let full = self.powertrain.evaluate(speed_mps, 1.0, 0.0, false);
         DriverView {
             time_s: self.state.time_s,
             position_m: self.state.position_m,
@@ -229,6 +307,7 @@ impl<'r, D: Driver> Simulation<'r, D> {
             road_load_n: self.loads.total_n(speed_mps, road),
             mass_kg: released.effective_mass_kg,
             neutral_mass_kg: self.powertrain.base_mass_kg(),
+            regenerates: self.powertrain.regenerates(),
         }
     }
 
@@ -246,13 +325,16 @@ impl<'r, D: Driver> Simulation<'r, D> {
     /// 2. the gearbox's shift schedule at the current speed and the last accelerator;
     /// 3. the driver perceives speed, position, road loads and the pedal range of the
     ///    gear engaged, and sets the pedals;
-    /// 4. the powertrain turns accelerator and gear into clutch state, engine speed and
-    ///    torque, wheel force and fuel power;
-    /// 5. the friction brakes turn the brake pedal into a force opposing motion;
+    /// 4. the powertrain turns accelerator, brake demand (the brake pedal times the
+    ///    friction brakes' full force) and gear into clutch state, engine speed and torque,
+    ///    machine torque (a hybrid's energy management; regeneration serves the brake
+    ///    demand first), wheel force and fuel power;
+    /// 5. the friction brakes take the brake demand that regeneration did not;
     /// 6. the motion is integrated over the step with the forces of 4 and 5 held
     ///    (Heun's method: road loads at the start and at the predicted end speed; the
     ///    vehicle stops, and stays stopped, instead of reversing);
-    /// 7. energies, fuel and times are added up.
+    /// 7. the battery follows the machine's work and the auxiliaries over the step (a
+    ///    hybrid); energies, fuel and times are added up.
     pub fn step(&mut self) -> StepRecord {
         let dt = self.settings.time_step_s;
         let start = self.state;
@@ -268,9 +350,12 @@ impl<'r, D: Driver> Simulation<'r, D> {
         let accelerator = pedals.accelerator.clamp(0.0, 1.0);
         self.last_accelerator = accelerator;
         // 4. Powertrain.
-        let output = self.powertrain.evaluate(v0, accelerator, pedals.neutral);
+        let brake_demand_n = pedals.brake.clamp(0.0, 1.0) * self.max_brake_force_n;
+        let output = self
+            .powertrain
+            .evaluate(v0, accelerator, brake_demand_n, pedals.neutral);
         // 5. Friction brakes.
-        let brake_force_n = pedals.brake.clamp(0.0, 1.0) * self.max_brake_force_n;
+        let brake_force_n = (brake_demand_n - output.regen_force_n).max(0.0);
         // 6. Motion.
         let loads = self.loads;
         let mass_kg = output.effective_mass_kg;
@@ -309,8 +394,11 @@ impl<'r, D: Driver> Simulation<'r, D> {
             speed_mps: v1,
         };
         self.state = end;
-        // 7. Totals.
+        // 7. Battery and totals.
+        let electrical = self.powertrain.commit(&output, advance_m, dt);
+        let state_of_charge = self.powertrain.state_of_charge();
         let totals = &mut self.totals;
+        totals.add_electrical(&electrical, state_of_charge);
         let moving = advance_m > 0.0;
         totals.steps += 1;
         totals.time_s = end.time_s;
@@ -328,13 +416,15 @@ impl<'r, D: Driver> Simulation<'r, D> {
         totals.ascent_energy_j += loads.grade_n(road) * advance_m;
         if moving {
             totals.friction_brake_energy_j += brake_force_n * advance_m;
+            totals.regenerative_braking_energy_j += output.regen_force_n * advance_m;
             if brake_force_n > 0.0 {
                 totals.braking_time_s += dt;
             }
         }
         totals.driveline_loss_j += output.driveline_loss_w.max(0.0) * dt;
         match output.clutch {
-            crate::ice::Clutch::Open => totals.idle_time_s += dt,
+            _ if !output.engine_on => totals.engine_off_time_s += dt,
+            Clutch::Open => totals.idle_time_s += dt,
             _ if output.fuel_cut => totals.fuel_cut_time_s += dt,
             _ => {}
         }
@@ -356,6 +446,8 @@ impl<'r, D: Driver> Simulation<'r, D> {
             powertrain: output,
             brake_force_n,
             acceleration_mps2,
+            electrical,
+            state_of_charge,
         }
     }
 

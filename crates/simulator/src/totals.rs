@@ -4,6 +4,7 @@ use rtdas_vehicle::Fuel;
 use serde::Serialize;
 
 use crate::fuel_figures::FuelFigures;
+use crate::hybrid::ElectricalStep;
 
 /// Running sums over the steps of a simulation (energies in J, times in s).
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
@@ -48,6 +49,51 @@ pub struct Totals {
     pub tracked_steps: usize,
     /// Steps simulated.
     pub steps: usize,
+    /// Time with the engine stopped (a hybrid's engine stop-start), s.
+    pub engine_off_time_s: f64,
+    /// Energy out of the battery terminals, J (at or above 0).
+    pub battery_discharged_j: f64,
+    /// Energy into the battery terminals, J (at or above 0).
+    pub battery_charged_j: f64,
+    /// Net chemical energy taken out of the battery, J (negative: stored).
+    pub chemical_energy_j: f64,
+    /// Electrical energy the machine delivered while braking, J.
+    pub regenerated_energy_j: f64,
+    /// Shaft work of the machine motoring, J (at or above 0).
+    pub machine_motoring_j: f64,
+    /// Shaft work of the machine generating, J (at or above 0).
+    pub machine_generating_j: f64,
+    /// Braking force of regeneration times distance, J: the wheels' share of braking the
+    /// machine took from the friction brakes.
+    pub regenerative_braking_energy_j: f64,
+    /// State of charge at the start (`None`: conventional car).
+    pub initial_state_of_charge: Option<f64>,
+    /// State of charge after the last step.
+    pub final_state_of_charge: Option<f64>,
+}
+
+impl Totals {
+    /// Adds a step's electrical side `electrical` and the state of charge after it
+    /// (nothing for a conventional car, whose state of charge is `None`).
+    #[inline]
+    pub fn add_electrical(&mut self, electrical: &ElectricalStep, state_of_charge: Option<f64>) {
+        if state_of_charge.is_none() {
+            return;
+        }
+        self.final_state_of_charge = state_of_charge;
+        if electrical.terminal_j >= 0.0 {
+            self.battery_discharged_j += electrical.terminal_j;
+        } else {
+            self.battery_charged_j -= electrical.terminal_j;
+        }
+        self.chemical_energy_j += electrical.chemical_j;
+        self.regenerated_energy_j += electrical.regenerated_j;
+        if electrical.machine_shaft_j >= 0.0 {
+            self.machine_motoring_j += electrical.machine_shaft_j;
+        } else {
+            self.machine_generating_j -= electrical.machine_shaft_j;
+        }
+    }
 }
 
 /// A simulation's results (energies J, times s, distances m).
@@ -90,6 +136,44 @@ pub struct SimulationReport {
     pub max_speed_error_mps: f64,
     /// Steps simulated.
     pub steps: usize,
+    /// Engine stopped (a hybrid), s.
+    pub engine_off_time_s: f64,
+    /// Energy out of the battery terminals less energy into them, J (machine and
+    /// auxiliaries; 0 for a conventional car).
+    pub electrical_energy_j: f64,
+    /// Energy into the battery terminals, J.
+    pub battery_charged_j: f64,
+    /// Electrical energy the machine delivered while braking (regenerative braking), J.
+    pub regenerated_energy_j: f64,
+    /// Braking the machine took from the friction brakes, at the wheels, J.
+    pub regenerative_braking_energy_j: f64,
+    /// Net chemical energy taken out of the battery, J: `(SOC_0 - SOC_1) C`.
+    pub battery_chemical_energy_j: f64,
+    /// State of charge at the start (`null` for a conventional car).
+    pub initial_state_of_charge: Option<f64>,
+    /// State of charge at the end.
+    pub final_state_of_charge: Option<f64>,
+    /// Fuel corrected for the change in state of charge, J: the fuel plus the chemical
+    /// energy the battery lost times the fuel that recharging it would cost (see
+    /// `docs/validation.md`); equal to the fuel for a conventional car.
+    pub soc_corrected_fuel_j: f64,
+    /// The same per distance, L/100 km.
+    pub soc_corrected_fuel_l_per_100km: f64,
+}
+
+impl SimulationReport {
+    /// Sets the state-of-charge correction: `chemical_energy_j` taken out of the battery,
+    /// `fuel_per_chemical_j` of fuel per joule of it.
+    pub fn correct_for_state_of_charge(
+        &mut self,
+        chemical_energy_j: f64,
+        fuel_per_chemical_j: f64,
+        fuel: &Fuel,
+    ) {
+        self.soc_corrected_fuel_j = self.fuel.fuel_j + chemical_energy_j * fuel_per_chemical_j;
+        self.soc_corrected_fuel_l_per_100km =
+            FuelFigures::new(self.soc_corrected_fuel_j, fuel, self.distance_m).fuel_l_per_100km;
+    }
 }
 
 impl Totals {
@@ -118,6 +202,17 @@ impl Totals {
             },
             max_speed_error_mps: self.max_speed_error_mps,
             steps: self.steps,
+            engine_off_time_s: self.engine_off_time_s,
+            electrical_energy_j: self.battery_discharged_j - self.battery_charged_j,
+            battery_charged_j: self.battery_charged_j,
+            regenerated_energy_j: self.regenerated_energy_j,
+            regenerative_braking_energy_j: self.regenerative_braking_energy_j,
+            battery_chemical_energy_j: self.chemical_energy_j,
+            initial_state_of_charge: self.initial_state_of_charge,
+            final_state_of_charge: self.final_state_of_charge,
+            soc_corrected_fuel_j: self.fuel_j,
+            soc_corrected_fuel_l_per_100km: FuelFigures::new(self.fuel_j, fuel, self.distance_m)
+                .fuel_l_per_100km,
         }
     }
 }

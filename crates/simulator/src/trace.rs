@@ -27,6 +27,18 @@ pub struct TraceSample {
     pub fuel_j: f64,
     /// Friction brake energy since the start, J.
     pub friction_brake_energy_j: f64,
+    /// A hybrid's battery state of charge at the end of the step (`None`: conventional).
+    pub state_of_charge: Option<f64>,
+    /// Mean power at the battery terminals over the step, W (positive: discharging; 0 for
+    /// a conventional car).
+    pub battery_power_w: f64,
+    /// Regenerative braking force at the wheels over the step, N (0 for a conventional
+    /// car).
+    pub regen_force_n: f64,
+    /// Machine torque at the gearbox input, Nm (negative: generating).
+    pub machine_torque_nm: f64,
+    /// Whether the engine ran over the step.
+    pub engine_on: bool,
 }
 
 impl TraceSample {
@@ -42,6 +54,11 @@ impl TraceSample {
             gear: 0,
             fuel_j: 0.0,
             friction_brake_energy_j: 0.0,
+            state_of_charge: None,
+            battery_power_w: 0.0,
+            regen_force_n: 0.0,
+            machine_torque_nm: 0.0,
+            engine_on: false,
         }
     }
 
@@ -57,6 +74,12 @@ impl TraceSample {
             gear: record.powertrain.gear,
             fuel_j: totals.fuel_j,
             friction_brake_energy_j: totals.friction_brake_energy_j,
+            state_of_charge: record.state_of_charge,
+            battery_power_w: record.electrical.terminal_j
+                / (record.end.time_s - record.start.time_s),
+            regen_force_n: record.powertrain.regen_force_n,
+            machine_torque_nm: record.powertrain.machine_torque_nm,
+            engine_on: record.powertrain.engine_on,
         }
     }
 }

@@ -145,19 +145,52 @@ fn pulling_away_slips_the_clutch_at_idle() {
 }
 
 #[test]
-fn a_hybrid_is_refused_rather_than_simulated_without_its_machine() {
-    use rtdas_horizon::{Horizon, Segment};
-    use rtdas_simulator::{CoastDown, Road, SettingsError, Simulation, SimulationSettings};
+fn the_hybrids_regenerative_braking_is_the_vehicle_crates_at_every_speed() {
+    use rtdas_simulator::{EnergyManagement, HybridPowertrain};
+    use rtdas_vehicle::Powertrain;
     let hybrid = vehicle("hybrid-thesis");
-    let horizon = Horizon::new(vec![Segment::straight(100.0)], vec![]).expect("road");
-    let result = Simulation::new(
+    let Powertrain::ParallelHybrid {
+        electric_machine,
+        battery,
+    } = &hybrid.powertrain
+    else {
+        panic!("a hybrid");
+    };
+    let mut powertrain = HybridPowertrain::new(
         &hybrid,
-        Road::new(&horizon),
-        CoastDown { end_speed_mps: 0.0 },
-        SimulationSettings::default(),
+        electric_machine,
+        battery,
+        DEFAULT_FULL_LOAD_KNEE_FRACTION,
+        EnergyManagement::default(),
+        0.1,
     );
-    assert!(matches!(
-        result.err(),
-        Some(SettingsError::UnsupportedPowertrain { .. })
-    ));
+    for kmh in (1..=140).rev() {
+        let speed_mps = f64::from(kmh) / 3.6;
+        powertrain.shift(speed_mps, 0.0);
+        let expected = hybrid.regenerative_braking(speed_mps).expect("hybrid");
+        // A brake demand beyond what the machine can give: all of it regenerates.
+        let output = powertrain.evaluate(speed_mps, 0.0, 1e6, false);
+        assert_eq!(output.gear, expected.gear.index, "{kmh} km/h");
+        let close = |a: f64, b: f64| (a - b).abs() <= 1e-9 * b.abs().max(1.0);
+        assert!(
+            close(output.regen_force_n, expected.max_force_n),
+            "{kmh} km/h: {} N vs {} N",
+            output.regen_force_n,
+            expected.max_force_n
+        );
+        assert!(close(output.effective_mass_kg, expected.effective_mass_kg));
+        assert!(!output.engine_on && output.fuel_power_w == 0.0);
+        // A smaller demand is served exactly.
+        let half = powertrain.evaluate(speed_mps, 0.0, 0.5 * expected.max_force_n, false);
+        assert!(close(half.regen_force_n, 0.5 * expected.max_force_n));
+    }
+    // Electric only at a light load: no fuel, the machine's torque through the gear.
+    powertrain.shift(30.0 / 3.6, 0.2);
+    let output = powertrain.evaluate(30.0 / 3.6, 0.02, 0.0, false);
+    assert!(!output.engine_on && output.fuel_power_w == 0.0);
+    assert!(output.machine_torque_nm > 0.0 && output.wheel_force_n > 0.0);
+    // Full load: the engine runs at full load and the machine adds its torque.
+    let full = powertrain.evaluate(30.0 / 3.6, 1.0, 0.0, false);
+    assert!(full.engine_on && full.machine_torque_nm > 0.0);
+    assert!(full.fuel_power_w > 0.0);
 }
