@@ -14,6 +14,7 @@ mod plot_profile;
 mod plot_vehicle;
 mod route_command;
 mod simulate_command;
+mod simulate_output;
 mod table;
 mod vehicle_command;
 

@@ -1,22 +1,23 @@
-//! `rtdas simulate`: the validation simulation (seed ch. 6) of a conventional car on a
-//! horizon or route: the baseline human-like driver alone, and with `--compare` also in
-//! RTDAS mode (releasing at the planner's release points), with fuel, time and per
-//! release point the fuel saved and seconds lost.
+//! `rtdas simulate`: the validation simulation (seed ch. 6) of a conventional car or a
+//! parallel hybrid on a horizon or route: the baseline human-like driver alone, and with
+//! `--compare` also in RTDAS mode (releasing at the planner's release points), with fuel
+//! (raw and, for a hybrid, corrected for the change in state of charge), time and per
+//! release point the fuel saved and seconds lost; `--trace` writes every step as CSV,
+//! `--plot` draws speeds, profile and cumulative fuel against distance.
 
 use std::io::{self, Write};
 use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
-use rtdas_simulator::{
-    compare, human_trace, ComparisonSettings, PidDriver, PidGains, Road, Simulation, StopSettings,
-    TraceFollower,
-};
+use rtdas_planner::{DecelerationModelKind, Planner};
+use rtdas_simulator::{baseline_run, compare, ComparisonSettings};
 use serde_json::{json, Value};
 
-use crate::cli::CoastModeArg;
+use crate::cli::{CoastModeArg, RegenModelArg};
 use crate::horizon_source::{self, MapArgs};
 use crate::load;
+use crate::simulate_output;
 use crate::table::Table;
 
 /// Output formats of `simulate`.
@@ -37,15 +38,35 @@ pub struct SimulateArgs {
     /// A route instead of a horizon file.
     #[command(flatten)]
     pub map: MapArgs,
-    /// Vehicle file (TOML); conventional cars only so far.
+    /// Vehicle file (TOML): a conventional car or a parallel hybrid.
     #[arg(long, value_name = "FILE")]
     pub vehicle: PathBuf,
     /// Driver style: eco, normal, sporty, or a style TOML file.
     #[arg(long, value_name = "STYLE", default_value = "normal")]
     pub style: String,
-    /// How the car coasts when released.
+    /// How a conventional car coasts when released.
     #[arg(long, value_enum, default_value = "neutral")]
     pub coast_mode: CoastModeArg,
+    /// A hybrid's deceleration model for the plan.
+    #[arg(long, value_enum, default_value = "exact")]
+    pub regen_model: RegenModelArg,
+    /// The driver's reaction time to an advice, s (the foot leaves the pedal this long after
+    /// the advice).
+    #[arg(long, value_name = "S", default_value_t = 0.0)]
+    pub reaction_time_s: f64,
+    /// Fraction of advices the driver follows, [0, 1].
+    #[arg(long, value_name = "FRACTION", default_value_t = 1.0)]
+    pub compliance: f64,
+    /// Seed of the choice of advices followed (without it they are spread evenly).
+    #[arg(long, value_name = "N")]
+    pub compliance_seed: Option<u64>,
+    /// Write every step of each run as CSV.
+    #[arg(long, value_name = "FILE")]
+    pub trace: Option<PathBuf>,
+    /// Draw the speed of each run, the profile and the cumulative fuel against distance
+    /// (SVG).
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
     /// Simulation time step, s.
     #[arg(long, value_name = "S", default_value_t = 0.1)]
     pub time_step_s: f64,
@@ -62,42 +83,57 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let (horizon, routed) = horizon_source::horizon(args.horizon.as_deref(), &args.map)?;
     let vehicle = load::vehicle(&args.vehicle)?;
     let style = load::style(&args.style)?;
+    if !(0.0..=1.0).contains(&args.compliance) {
+        anyhow::bail!("--compliance {}: must be in [0, 1]", args.compliance);
+    }
+    if !(args.reaction_time_s >= 0.0 && args.reaction_time_s.is_finite()) {
+        anyhow::bail!(
+            "--reaction-time-s {}: must be at or above 0",
+            args.reaction_time_s
+        );
+    }
     let mut settings = ComparisonSettings::new(&vehicle, style);
     settings.coast_mode = args.coast_mode.into();
+    settings.regen_model = args.regen_model.into();
     settings.simulation.time_step_s = args.time_step_s;
+    settings.rtdas.reaction_delay_s = args.reaction_time_s;
+    settings.rtdas.compliance = args.compliance;
+    settings.rtdas.compliance_seed = args.compliance_seed;
     if let Some(routed) = &routed {
         eprintln!("{}\nMap data {}", routed.label, rtdas_map::OSM_ATTRIBUTION);
     }
     let cannot = || format!("cannot simulate {}", args.vehicle.display());
-    let document = if args.compare {
+    let hybrid = vehicle.electric_machine().is_some();
+    let (document, runs) = if args.compare {
         let comparison = compare(&vehicle, &horizon, &settings).with_context(cannot)?;
         let mut document = serde_json::to_value(&comparison)?;
         document["vehicle"] = json!(vehicle.name);
         document["horizon_length_m"] = json!(horizon.length_m());
-        document
+        let runs = vec![
+            ("baseline", comparison.baseline_trace),
+            ("rtdas", comparison.rtdas_trace),
+        ];
+        (document, runs)
     } else {
-        let trace = human_trace(&horizon, &settings.style, &settings.human)
-            .context("cannot build the baseline driver's trace")?;
-        let driver = PidDriver::new(
-            TraceFollower::new(&trace, StopSettings::default()),
-            PidGains::default(),
-        );
-        let mut simulation =
-            Simulation::new(&vehicle, Road::new(&horizon), driver, settings.simulation)
-                .with_context(cannot)?;
-        let report = simulation.run(settings.max_time_s);
-        if !simulation.finished() {
-            anyhow::bail!(
-                "the baseline run did not reach the end of the road within {} s",
-                settings.max_time_s
-            );
-        }
-        json!({
+        let (report, trace) = baseline_run(&vehicle, &horizon, &settings).with_context(cannot)?;
+        let document = json!({
             "vehicle": vehicle.name,
             "horizon_length_m": horizon.length_m(),
             "baseline": report,
-        })
+        });
+        (document, vec![("baseline", trace)])
     };
+    if let Some(path) = &args.trace {
+        simulate_output::write_trace_csv(path, &runs, hybrid)?;
+    }
+    if let Some(path) = &args.plot {
+        let model =
+            DecelerationModelKind::for_vehicle(&vehicle, settings.coast_mode, settings.regen_model);
+        let plan = Planner::new(&vehicle, settings.style.clone(), model)
+            .context("cannot plan with this vehicle and style")?
+            .plan(&horizon);
+        simulate_output::draw(path, &horizon, &plan, &runs, &vehicle)?;
+    }
     let stdout = io::stdout();
     let mut out = stdout.lock();
     match args.format {

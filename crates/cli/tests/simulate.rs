@@ -125,16 +125,150 @@ fn compare_on_the_bundled_andorra_routes() {
 }
 
 #[test]
-fn a_hybrid_is_refused() {
-    let output = rtdas(&[
+fn a_hybrid_on_the_corpus_and_the_routes() {
+    let sources: Vec<(String, [&str; 2])> = ["mountain-road", "town-and-motorway"]
+        .into_iter()
+        .map(|name| {
+            (
+                name.to_owned(),
+                [
+                    "--horizon",
+                    Box::leak(format!("test-data/horizons/{name}.json").into_boxed_str()),
+                ],
+            )
+        })
+        .chain(
+            [
+                "andorra-la-vella--pas-de-la-casa",
+                "pas-de-la-casa--andorra-la-vella",
+                "andorra-la-vella--sant-julia-de-loria",
+            ]
+            .into_iter()
+            .map(|route| (route.to_owned(), ["--route", route])),
+        )
+        .collect();
+    for (what, source) in &sources {
+        let document = json_of(&[
+            "simulate",
+            source[0],
+            source[1],
+            "--vehicle",
+            "vehicles/hybrid-thesis.toml",
+            "--compare",
+            "--format",
+            "json",
+        ]);
+        check(&format!("{what} hybrid"), &document);
+        let (baseline, rtdas) = (&document["baseline"], &document["rtdas"]);
+        for report in [baseline, rtdas] {
+            let (initial, last) = (
+                number(report, "initial_state_of_charge"),
+                number(report, "final_state_of_charge"),
+            );
+            assert!(
+                (0.4..=0.8).contains(&last) && initial == 0.6,
+                "{what}: {report}"
+            );
+            // The correction: chemical energy lost at the stated fuel per joule.
+            let corrected = number(report, "soc_corrected_fuel_j");
+            let chemical = number(report, "battery_chemical_energy_j");
+            assert!(
+                (corrected - number(report, "fuel_j") - chemical / (0.38 * 0.9 * 0.95)).abs()
+                    < 1e-6 * corrected
+            );
+        }
+        assert!(number(rtdas, "regenerated_energy_j") > 0.0);
+        println!(
+            "{what} hybrid: raw {:.2} %, SOC {:.3} / {:.3}",
+            number(&document, "raw_savings_percent"),
+            number(baseline, "final_state_of_charge"),
+            number(rtdas, "final_state_of_charge")
+        );
+    }
+}
+
+#[test]
+fn trace_and_plot_are_written_with_every_step() {
+    let directory = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("simulate-trace");
+    std::fs::create_dir_all(&directory).expect("directory");
+    let trace = directory.join("trace.csv");
+    let plot = directory.join("plot.svg");
+    let document = json_of(&[
         "simulate",
         "--horizon",
         "test-data/horizons/mountain-road.json",
         "--vehicle",
         "vehicles/hybrid-thesis.toml",
         "--compare",
+        "--format",
+        "json",
+        "--trace",
+        trace.to_str().expect("path"),
+        "--plot",
+        plot.to_str().expect("path"),
+    ]);
+    let text = std::fs::read_to_string(&trace).expect("trace");
+    let mut lines = text.lines();
+    assert_eq!(
+        lines.next(),
+        Some("run,time_s,position_m,speed_mps,acceleration_mps2,accelerator,brake,gear,fuel_j,friction_brake_energy_j,state_of_charge,battery_power_w,regen_force_n,machine_torque_nm,engine_on")
+    );
+    let rows: Vec<Vec<&str>> = lines.map(|line| line.split(',').collect()).collect();
+    for run in ["baseline", "rtdas"] {
+        let report = &document[run];
+        let of_run: Vec<&Vec<&str>> = rows.iter().filter(|row| row[0] == run).collect();
+        // One row per step plus the start.
+        assert_eq!(of_run.len() as f64, number(report, "steps") + 1.0, "{run}");
+        let last = of_run.last().expect("rows");
+        let value = |index: usize| last[index].parse::<f64>().expect("number");
+        assert!((value(8) - number(report, "fuel_j")).abs() < 1e-2, "{run}");
+        assert!(
+            (value(2) - number(report, "distance_m")).abs() < 1e-3,
+            "{run}"
+        );
+        assert!((value(10) - number(report, "final_state_of_charge")).abs() < 1e-6);
+    }
+    let svg = std::fs::read_to_string(&plot).expect("plot");
+    assert!(svg.starts_with("<svg") && svg.contains("deceleration profile"));
+}
+
+#[test]
+fn compliance_and_reaction_time_options() {
+    let run = |extra: &[&str]| {
+        let mut args = vec![
+            "simulate",
+            "--horizon",
+            "test-data/horizons/mountain-road.json",
+            "--vehicle",
+            "vehicles/ice-compact.toml",
+            "--compare",
+            "--format",
+            "json",
+        ];
+        args.extend_from_slice(extra);
+        json_of(&args)
+    };
+    let none = run(&["--compliance", "0"]);
+    assert_eq!(number(&none, "advices"), 0.0);
+    assert_eq!(none["baseline"], none["rtdas"]);
+    let all = run(&[]);
+    let seeded = run(&["--compliance", "0.5", "--compliance-seed", "7"]);
+    let again = run(&["--compliance", "0.5", "--compliance-seed", "7"]);
+    assert_eq!(seeded["rtdas"], again["rtdas"], "repeatable");
+    assert!(number(&seeded, "advices") < number(&all, "advices"));
+    let late = run(&["--reaction-time-s", "1.5"]);
+    assert!(number(&late["rtdas"], "fuel_j") > number(&all["rtdas"], "fuel_j"));
+    let output = rtdas(&[
+        "simulate",
+        "--horizon",
+        "test-data/horizons/mountain-road.json",
+        "--vehicle",
+        "vehicles/ice-compact.toml",
+        "--compare",
+        "--compliance",
+        "1.5",
     ]);
     assert!(!output.status.success());
     let stderr = String::from_utf8_lossy(&output.stderr);
-    assert!(stderr.contains("parallel hybrid"), "{stderr}");
+    assert!(stderr.contains("--compliance 1.5"), "{stderr}");
 }

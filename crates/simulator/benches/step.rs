@@ -1,5 +1,6 @@
-//! Simulated steps per second: the ICE model driven over UDDS by the PID driver (time-based
-//! replay), at 0.1 s and 1 s steps, and the FASTSim-conventions pass for comparison.
+//! Simulated steps per second: the ICE model and the parallel hybrid (engine, machine,
+//! battery, energy management) driven over UDDS by the PID driver (time-based replay), at
+//! 0.1 s and 1 s steps, and the FASTSim-conventions pass for comparison.
 //!
 //! `cargo bench -p rtdas-simulator --bench step`; criterion reports elements (steps) per
 //! second.
@@ -10,6 +11,7 @@ use std::hint::black_box;
 use std::path::PathBuf;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
+use rtdas_horizon::Horizon;
 use rtdas_simulator::{
     cycle_horizon, CycleReplay, FastSimVehicle, PidDriver, PidGains, Road, Simulation,
     SimulationSettings, TimeCycle,
@@ -23,15 +25,15 @@ fn repo_file(relative: &str) -> String {
     std::fs::read_to_string(&path).unwrap_or_else(|error| panic!("{}: {error}", path.display()))
 }
 
-fn bench_steps(c: &mut Criterion) {
-    let (cycle, _) = TimeCycle::from_csv_str(&repo_file("data/cycles/udds.csv")).expect("udds");
-    let horizon = cycle_horizon(&cycle, 1000.0).expect("road");
-    let mut group = c.benchmark_group("ice_udds_replay");
-    for (vehicle_name, dt) in [
-        ("ice-compact", 0.1),
-        ("ice-compact", 1.0),
-        ("fastsim-2012-ford-fusion", 1.0),
-    ] {
+fn bench_group(
+    c: &mut Criterion,
+    group_name: &str,
+    cases: &[(&str, f64)],
+    cycle: &TimeCycle,
+    horizon: &Horizon,
+) {
+    let mut group = c.benchmark_group(group_name);
+    for &(vehicle_name, dt) in cases {
         let vehicle = Vehicle::from_toml_str(&repo_file(&format!("vehicles/{vehicle_name}.toml")))
             .expect("vehicle");
         let settings = SimulationSettings {
@@ -42,9 +44,9 @@ fn bench_steps(c: &mut Criterion) {
         group.throughput(Throughput::Elements(steps));
         group.bench_function(format!("{vehicle_name}/dt_{dt}_s"), |b| {
             b.iter(|| {
-                let driver = PidDriver::new(CycleReplay::new(&cycle), PidGains::default());
+                let driver = PidDriver::new(CycleReplay::new(cycle), PidGains::default());
                 let mut simulation =
-                    Simulation::new(&vehicle, Road::new(&horizon), driver, settings)
+                    Simulation::new(&vehicle, Road::new(horizon), driver, settings)
                         .expect("settings");
                 for _ in 0..steps {
                     black_box(simulation.step());
@@ -54,6 +56,27 @@ fn bench_steps(c: &mut Criterion) {
         });
     }
     group.finish();
+}
+
+fn bench_steps(c: &mut Criterion) {
+    let (cycle, _) = TimeCycle::from_csv_str(&repo_file("data/cycles/udds.csv")).expect("udds");
+    let horizon = cycle_horizon(&cycle, 1000.0).expect("road");
+    for (group_name, cases) in [
+        (
+            "ice_udds_replay",
+            &[
+                ("ice-compact", 0.1),
+                ("ice-compact", 1.0),
+                ("fastsim-2012-ford-fusion", 1.0),
+            ][..],
+        ),
+        (
+            "hybrid_udds_replay",
+            &[("hybrid-thesis", 0.1), ("hybrid-thesis", 1.0)][..],
+        ),
+    ] {
+        bench_group(c, group_name, cases, &cycle, &horizon);
+    }
     let fusion = Vehicle::from_toml_str(&repo_file("vehicles/fastsim-2012-ford-fusion.toml"))
         .expect("vehicle");
     let fastsim = FastSimVehicle::new(&fusion).expect("power fraction");

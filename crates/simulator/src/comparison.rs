@@ -194,6 +194,21 @@ fn drive<D: Driver>(
     ))
 }
 
+/// The baseline driver alone on `horizon`: its report and trace.
+pub fn baseline_run(
+    vehicle: &Vehicle,
+    horizon: &Horizon,
+    settings: &ComparisonSettings,
+) -> Result<(SimulationReport, Trace), ComparisonError> {
+    let trace = human_trace(horizon, &settings.style, &settings.human)?;
+    let driver = PidDriver::new(
+        TraceFollower::new(&trace, StopSettings::default()),
+        PidGains::default(),
+    );
+    let (report, trace, _, _) = drive(vehicle, horizon, driver, settings, "baseline", |_| false)?;
+    Ok((report, trace))
+}
+
 /// Runs the baseline and the RTDAS driver on `horizon` and compares them.
 pub fn compare(
     vehicle: &Vehicle,

@@ -47,7 +47,7 @@ pub use crate::baseline::{human_trace, HumanDriverSettings};
 pub use crate::battery::BatteryState;
 pub use crate::coast_down::CoastDown;
 pub use crate::comparison::{
-    compare, Comparison, ComparisonError, ComparisonEvent, ComparisonSettings,
+    baseline_run, compare, Comparison, ComparisonError, ComparisonEvent, ComparisonSettings,
 };
 pub use crate::cycle::{CycleSample, TimeCycle};
 pub use crate::cycle_csv::CycleLayout;

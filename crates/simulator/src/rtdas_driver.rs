@@ -33,10 +33,14 @@ pub struct RtdasSettings {
     /// Time from the advice to the foot leaving the pedal, s (default 0; the advisor's
     /// lead can take the reaction time instead).
     pub reaction_delay_s: f64,
-    /// Fraction of advices followed, [0, 1] (default 1). Followed advices are spread
-    /// evenly and deterministically: advice `k` (from 0) is followed when
-    /// `floor((k + 1) c) > floor(k c)`.
+    /// Fraction of advices followed, [0, 1] (default 1). Without
+    /// [`RtdasSettings::compliance_seed`] followed advices are spread evenly: advice `k`
+    /// (from 0) is followed when `floor((k + 1) c) > floor(k c)`.
     pub compliance: f64,
+    /// With a seed, advice `k` is followed when a uniform number in [0, 1) drawn from the
+    /// seed and `k` (SplitMix64) is below the compliance: a random but repeatable choice
+    /// (default `None`: evenly spread).
+    pub compliance_seed: Option<u64>,
     /// On coasting stretches the driver brakes only when faster than the profile by more
     /// than this, m/s (default 0.15: about 0.5 km/h).
     pub profile_tolerance_mps: f64,
@@ -61,6 +65,7 @@ impl Default for RtdasSettings {
             coast_mode: CoastMode::Neutral,
             reaction_delay_s: 0.0,
             compliance: 1.0,
+            compliance_seed: None,
             profile_tolerance_mps: 0.15,
             brake_gain_per_s: 1.0,
             max_deceleration_mps2: 1.5,
@@ -136,8 +141,22 @@ impl<D: Driver, A: Advisor> RtdasDriver<D, A> {
 
     fn complies(&self, advice_index: usize) -> bool {
         let c = self.settings.compliance.clamp(0.0, 1.0);
-        ((advice_index + 1) as f64 * c).floor() > (advice_index as f64 * c).floor()
+        match self.settings.compliance_seed {
+            None => ((advice_index + 1) as f64 * c).floor() > (advice_index as f64 * c).floor(),
+            Some(seed) => uniform(seed, advice_index as u64) < c,
+        }
     }
+}
+
+/// A uniform number in [0, 1) for `index` under `seed`: SplitMix64 (Steele, Lea and Flood,
+/// "Fast splittable pseudorandom number generators", OOPSLA 2014) of the seed advanced
+/// `index + 1` times, top 53 bits.
+fn uniform(seed: u64, index: u64) -> f64 {
+    let mut z = seed.wrapping_add(0x9E37_79B9_7F4A_7C15_u64.wrapping_mul(index.wrapping_add(1)));
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    (z >> 11) as f64 / (1_u64 << 53) as f64
 }
 
 impl<D: Driver, A: Advisor> Driver for RtdasDriver<D, A> {
