@@ -3,15 +3,14 @@
 //! own forward simulation (gears, engine map, idle, fuel cut-off, a PID driver replaying
 //! the cycle in time).
 
-use std::fs;
 use std::io::{self, Write};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
 use rtdas_simulator::{
     cycle_horizon, CycleReplay, FastSimVehicle, PidDriver, PidGains, Road, Simulation,
-    SimulationSettings, TimeCycle,
+    SimulationSettings,
 };
 use serde::Serialize;
 use serde_json::{Map, Value};
@@ -72,7 +71,7 @@ struct Header<'a> {
 
 /// Runs `rtdas cycle`.
 pub fn run(args: &CycleArgs) -> Result<()> {
-    let cycle = read_cycle(&args.cycle)?;
+    let cycle = crate::load::cycle(&args.cycle)?;
     let vehicle = load::vehicle(&args.vehicle)?;
     let header = Header {
         cycle: args.cycle.display().to_string(),
@@ -141,14 +140,6 @@ pub fn run(args: &CycleArgs) -> Result<()> {
 }
 
 /// Reads and parses a cycle file; errors name the file, line, column and value.
-fn read_cycle(path: &Path) -> Result<TimeCycle> {
-    let text = fs::read_to_string(path)
-        .with_context(|| format!("cannot read cycle file {}", path.display()))?;
-    let (cycle, _) = TimeCycle::from_csv_str(&text)
-        .with_context(|| format!("invalid cycle file {}", path.display()))?;
-    Ok(cycle)
-}
-
 /// Six significant digits, without exponent for the magnitudes of trips.
 fn format_figure(value: f64) -> String {
     if value == 0.0 {

@@ -7,6 +7,7 @@ use anyhow::{Context, Result};
 use rtdas_horizon::Horizon;
 use rtdas_planner::style::DriverStyle;
 use rtdas_planner::{CoastMode, DecelerationModelKind, Planner, RegenModel};
+use rtdas_simulator::TimeCycle;
 use rtdas_vehicle::Vehicle;
 
 fn read(path: &Path, what: &str) -> Result<String> {
@@ -58,6 +59,14 @@ pub fn ensure_parent_dir(path: &Path) -> Result<()> {
         }
         _ => Ok(()),
     }
+}
+
+/// Reads a time-based drive cycle (CSV).
+pub fn cycle(path: &Path) -> Result<TimeCycle> {
+    let text = read(path, "cycle")?;
+    let (cycle, _) = TimeCycle::from_csv_str(&text)
+        .with_context(|| format!("invalid cycle file {}", path.display()))?;
+    Ok(cycle)
 }
 
 /// The planner of `vehicle` with a style (built-in name or file) and the model options: the

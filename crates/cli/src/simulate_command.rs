@@ -10,8 +10,7 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
-use rtdas_planner::{DecelerationModelKind, Planner};
-use rtdas_simulator::{baseline_run, compare, ComparisonSettings};
+use rtdas_simulator::{baseline_run, compare, compare_cycle, planner, ComparisonSettings};
 use serde_json::{json, Value};
 
 use crate::cli::{CoastModeArg, RegenModelArg};
@@ -32,9 +31,14 @@ pub enum SimulateFormat {
 /// Arguments of `simulate`.
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
-    /// Horizon file (JSON); or give a route instead.
+    /// Horizon file (JSON); or give a route or a drive cycle instead.
     #[arg(long, value_name = "FILE")]
     pub horizon: Option<PathBuf>,
+    /// A time-based drive cycle (CSV, as `rtdas cycle` reads) replayed as a distance-based
+    /// trace, with the cycle's stops and slow-downs as what the plan advises on (needs
+    /// `--compare`).
+    #[arg(long, value_name = "FILE", conflicts_with = "horizon")]
+    pub cycle: Option<PathBuf>,
     /// A route instead of a horizon file.
     #[command(flatten)]
     pub map: MapArgs,
@@ -80,7 +84,29 @@ pub struct SimulateArgs {
 
 /// Runs `rtdas simulate`.
 pub fn run(args: &SimulateArgs) -> Result<()> {
-    let (horizon, routed) = horizon_source::horizon(args.horizon.as_deref(), &args.map)?;
+    let cycle = match &args.cycle {
+        Some(path) => {
+            if !args.compare {
+                anyhow::bail!(
+                    "--cycle drives the cycle with and without the advice: add --compare"
+                );
+            }
+            Some(load::cycle(path)?)
+        }
+        None => None,
+    };
+    let (horizon, routed) = match &cycle {
+        // The cycle's own road is built by `compare_cycle`; this one only fills the report.
+        Some(cycle) => (
+            rtdas_simulator::cycle_horizon(
+                cycle,
+                rtdas_simulator::cycle_comparison::CYCLE_RUN_OUT_M,
+            )
+            .context("cannot build the road of the cycle")?,
+            None,
+        ),
+        None => horizon_source::horizon(args.horizon.as_deref(), &args.map)?,
+    };
     let vehicle = load::vehicle(&args.vehicle)?;
     let style = load::style(&args.style)?;
     if !(0.0..=1.0).contains(&args.compliance) {
@@ -104,35 +130,51 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     }
     let cannot = || format!("cannot simulate {}", args.vehicle.display());
     let hybrid = vehicle.electric_machine().is_some();
-    let (document, runs) = if args.compare {
-        let comparison = compare(&vehicle, &horizon, &settings).with_context(cannot)?;
-        let mut document = serde_json::to_value(&comparison)?;
-        document["vehicle"] = json!(vehicle.name);
-        document["horizon_length_m"] = json!(horizon.length_m());
-        let runs = vec![
-            ("baseline", comparison.baseline_trace),
-            ("rtdas", comparison.rtdas_trace),
-        ];
-        (document, runs)
-    } else {
-        let (report, trace) = baseline_run(&vehicle, &horizon, &settings).with_context(cannot)?;
-        let document = json!({
-            "vehicle": vehicle.name,
-            "horizon_length_m": horizon.length_m(),
-            "baseline": report,
-        });
-        (document, vec![("baseline", trace)])
+    let comparison = match &cycle {
+        Some(cycle) => Some(compare_cycle(&vehicle, cycle, &settings).with_context(cannot)?),
+        None if args.compare => Some(compare(&vehicle, &horizon, &settings).with_context(cannot)?),
+        None => None,
+    };
+    let (document, runs, profile, model) = match comparison {
+        Some(comparison) => {
+            let mut document = serde_json::to_value(&comparison)?;
+            document["vehicle"] = json!(vehicle.name);
+            document["horizon_length_m"] = json!(horizon.length_m());
+            let runs = vec![
+                ("baseline", comparison.baseline_trace),
+                ("rtdas", comparison.rtdas_trace),
+            ];
+            (document, runs, comparison.profile, comparison.model)
+        }
+        None => {
+            let (report, trace) =
+                baseline_run(&vehicle, &horizon, &settings).with_context(cannot)?;
+            let document = json!({
+                "vehicle": vehicle.name,
+                "horizon_length_m": horizon.length_m(),
+                "baseline": report,
+            });
+            let plan = planner(&vehicle, &settings)
+                .context("cannot plan with this vehicle and style")?
+                .plan(&horizon);
+            (
+                document,
+                vec![("baseline", trace)],
+                plan.profile,
+                plan.model.name(),
+            )
+        }
     };
     if let Some(path) = &args.trace {
         simulate_output::write_trace_csv(path, &runs, hybrid)?;
     }
     if let Some(path) = &args.plot {
-        let model =
-            DecelerationModelKind::for_vehicle(&vehicle, settings.coast_mode, settings.regen_model);
-        let plan = Planner::new(&vehicle, settings.style.clone(), model)
-            .context("cannot plan with this vehicle and style")?
-            .plan(&horizon);
-        simulate_output::draw(path, &horizon, &plan, &runs, &vehicle)?;
+        let length_m = runs
+            .iter()
+            .filter_map(|(_, trace)| trace.samples.last())
+            .map(|sample| sample.position_m)
+            .fold(0.0, f64::max);
+        simulate_output::draw(path, length_m, &profile, model, &runs, &vehicle)?;
     }
     let stdout = io::stdout();
     let mut out = stdout.lock();

@@ -13,8 +13,7 @@ use plotters::prelude::{
 };
 use plotters::style::{Color, RGBColor};
 use rtdas_horizon::units::mps_to_kmh;
-use rtdas_horizon::Horizon;
-use rtdas_planner::Plan;
+use rtdas_planner::profile::ProfilePoint;
 use rtdas_simulator::{Trace, TraceSample};
 use rtdas_vehicle::Vehicle;
 
@@ -188,11 +187,13 @@ fn panel<DB: plotters::prelude::DrawingBackend>(
     Ok(())
 }
 
-/// Draws the figure of `runs` on `horizon` with `plan`'s profile to an SVG file.
+/// Draws the figure of `runs` over `length_m` with the deceleration `profile` of the model
+/// `model` to an SVG file.
 pub fn draw(
     path: &Path,
-    horizon: &Horizon,
-    plan: &Plan,
+    length_m: f64,
+    profile: &[ProfilePoint],
+    model: &str,
     runs: &[(&str, Trace)],
     vehicle: &Vehicle,
 ) -> Result<()> {
@@ -202,19 +203,18 @@ pub fn draw(
     let root = SVGBackend::new(path, (1200, height)).into_drawing_area();
     root.fill(&WHITE).map_err(|error| anyhow!("{error}"))?;
     let areas = root.split_evenly((if hybrid { 3 } else { 2 }, 1));
-    let length_km = horizon.length_m() / 1000.0;
+    let length_km = length_m / 1000.0;
     let thin: Vec<(&str, Vec<TraceSample>)> = runs
         .iter()
         .map(|(run, trace)| (*run, thinned(trace)))
         .collect();
-    let profile: Vec<(f64, f64)> = plan
-        .profile
+    let profile: Vec<(f64, f64)> = profile
         .iter()
         .map(|point| (point.offset_m / 1000.0, mps_to_kmh(point.speed_mps)))
         .collect();
     panel(
         &areas[0],
-        &format!("rtdas simulate: {} ({})", vehicle.name, plan.model.name()),
+        &format!("rtdas simulate: {} ({model})", vehicle.name),
         "speed (km/h)",
         length_km,
         &thin,

@@ -154,21 +154,7 @@ fn errors_name_the_file_line_and_value() {
     let bad = dir.join("bad.csv");
     std::fs::write(&bad, "cycSecs,cycMps\n0,0\n1,x\n").expect("write");
     let bad_path = bad.to_str().expect("utf-8 path");
-    let cases: [(&[&str], &[&str]); 5] = [
-        (
-            &[
-                "cycle",
-                "--cycle",
-                "data/cycles/udds.csv",
-                "--vehicle",
-                "vehicles/hybrid-thesis.toml",
-            ],
-            &[
-                "hybrid-thesis.toml",
-                "parallel hybrid",
-                "only the conventional powertrain",
-            ],
-        ),
+    let cases: [(&[&str], &[&str]); 4] = [
         (
             &[
                 "cycle",

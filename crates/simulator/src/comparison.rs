@@ -4,15 +4,16 @@
 //! point.
 
 use rtdas_horizon::Horizon;
+use rtdas_planner::profile::ProfilePoint;
 use rtdas_planner::style::DriverStyle;
-use rtdas_planner::{CoastMode, DecelerationModelKind, PlanError, Planner, RegenModel};
+use rtdas_planner::{CoastMode, DecelerationModelKind, Plan, PlanError, Planner, RegenModel};
 use rtdas_vehicle::Vehicle;
 use serde::Serialize;
 use thiserror::Error;
 
 use crate::advisor::PlanAdvisor;
 use crate::baseline::{human_trace, HumanDriverSettings};
-use crate::distance_trace::TraceError;
+use crate::distance_trace::{DistanceTrace, TraceError};
 use crate::driver::{Driver, PidDriver, PidGains};
 use crate::road::Road;
 use crate::rtdas_driver::{RtdasDriver, RtdasSettings};
@@ -33,6 +34,9 @@ pub enum ComparisonError {
     /// The simulation could not be set up.
     #[error(transparent)]
     Simulation(#[from] SettingsError),
+    /// The road of a drive cycle could not be built.
+    #[error("road of the cycle: {0}")]
+    Road(rtdas_horizon::HorizonError),
     /// A run did not reach the end of the road in the time allowed.
     #[error("the {run} run did not reach the end of the road within {max_time_s} s (at {position_m:.1} m)")]
     Unfinished {
@@ -148,6 +152,10 @@ pub struct Comparison {
     /// The RTDAS run, step by step (not serialised).
     #[serde(skip)]
     pub rtdas_trace: Trace,
+    /// The deceleration profile the advice came from (not serialised: `rtdas plan` has
+    /// it; `--plot` draws it).
+    #[serde(skip)]
+    pub profile: Vec<ProfilePoint>,
 }
 
 /// Runs `driver` to the end; returns the report, the trace, the driver and the largest
@@ -215,14 +223,31 @@ pub fn compare(
     horizon: &Horizon,
     settings: &ComparisonSettings,
 ) -> Result<Comparison, ComparisonError> {
+    let plan = planner(vehicle, settings)?.plan(horizon);
+    let trace = human_trace(horizon, &settings.style, &settings.human)?;
+    compare_on(vehicle, horizon, &plan, &trace, settings)
+}
+
+/// The planner of `settings` for `vehicle`: its style, the coasting mode of a
+/// conventional car or the regeneration model of a hybrid.
+pub fn planner(vehicle: &Vehicle, settings: &ComparisonSettings) -> Result<Planner, PlanError> {
     let model =
         DecelerationModelKind::for_vehicle(vehicle, settings.coast_mode, settings.regen_model);
-    let planner = Planner::new(vehicle, settings.style.clone(), model)?;
-    let plan = planner.plan(horizon);
-    let trace = human_trace(horizon, &settings.style, &settings.human)?;
+    Planner::new(vehicle, settings.style.clone(), model)
+}
+
+/// Compares the baseline driver following `trace` alone and in RTDAS mode with the advice
+/// of `plan`, on `horizon`.
+pub fn compare_on(
+    vehicle: &Vehicle,
+    horizon: &Horizon,
+    plan: &Plan,
+    trace: &DistanceTrace,
+    settings: &ComparisonSettings,
+) -> Result<Comparison, ComparisonError> {
     let baseline_driver = || {
         PidDriver::new(
-            TraceFollower::new(&trace, StopSettings::default()),
+            TraceFollower::new(trace, StopSettings::default()),
             PidGains::default(),
         )
     };
@@ -240,7 +265,7 @@ pub fn compare(
     };
     let driver = RtdasDriver::new(
         baseline_driver(),
-        PlanAdvisor::new(&plan, settings.advisor_lead_s),
+        PlanAdvisor::new(plan, settings.advisor_lead_s),
         rtdas_settings,
     );
     let (rtdas, rtdas_trace, driver, advised_max_deceleration_mps2) = drive(
@@ -281,7 +306,7 @@ pub fn compare(
         })
         .collect();
     Ok(Comparison {
-        model: model.name(),
+        model: plan.model.name(),
         savings_percent: (1.0 - rtdas.soc_corrected_fuel_j / baseline.soc_corrected_fuel_j) * 100.0,
         raw_savings_percent: (1.0 - rtdas.fuel.fuel_j / baseline.fuel.fuel_j) * 100.0,
         time_loss_s: rtdas.time_s - baseline.time_s,
@@ -293,5 +318,6 @@ pub fn compare(
         events,
         baseline_trace,
         rtdas_trace,
+        profile: plan.profile.clone(),
     })
 }

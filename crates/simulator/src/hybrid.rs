@@ -246,12 +246,17 @@ impl HybridPowertrain {
                 bound_omega,
             ));
         if brake_demand_n > 0.0 {
-            // Blended braking: regeneration first.
-            let machine_nm =
-                generator_max_nm.min(brake_demand_n * gearbox.efficiency / ratio_over_radius);
+            // Blended braking: regeneration first (all of the demand where the machine
+            // can give it, exactly, so that the friction brakes get nothing).
+            let demand_nm = brake_demand_n * gearbox.efficiency / ratio_over_radius;
+            let machine_nm = generator_max_nm.min(demand_nm);
             output.machine_torque_nm = -machine_nm;
-            output.wheel_force_n = gearbox.wheel_force_n(gear, -machine_nm);
-            output.regen_force_n = -output.wheel_force_n;
+            output.regen_force_n = if machine_nm >= demand_nm {
+                brake_demand_n
+            } else {
+                -gearbox.wheel_force_n(gear, -machine_nm)
+            };
+            output.wheel_force_n = -output.regen_force_n;
             output.driveline_loss_w = -machine_nm * omega - output.wheel_force_n * speed_mps;
             return output;
         }

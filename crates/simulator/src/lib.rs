@@ -22,6 +22,7 @@ pub mod battery;
 pub mod coast_down;
 pub mod comparison;
 pub mod cycle;
+pub mod cycle_comparison;
 pub mod cycle_csv;
 pub mod cycle_error;
 pub mod distance_trace;
@@ -47,9 +48,11 @@ pub use crate::baseline::{human_trace, HumanDriverSettings};
 pub use crate::battery::BatteryState;
 pub use crate::coast_down::CoastDown;
 pub use crate::comparison::{
-    baseline_run, compare, Comparison, ComparisonError, ComparisonEvent, ComparisonSettings,
+    baseline_run, compare, compare_on, planner, Comparison, ComparisonError, ComparisonEvent,
+    ComparisonSettings,
 };
 pub use crate::cycle::{CycleSample, TimeCycle};
+pub use crate::cycle_comparison::{compare_cycle, CycleRoad};
 pub use crate::cycle_csv::CycleLayout;
 pub use crate::cycle_error::{CycleError, CycleLocation, CycleProblem};
 pub use crate::distance_trace::{DistanceTrace, TraceError, TraceStop};

@@ -1,0 +1,118 @@
+//! With and without the advice on a time-based drive cycle (UDDS, HWFET, ...), replayed as
+//! a distance-based trace: the baseline driver follows the cycle's speeds by position
+//! ([`TraceFollower`](crate::TraceFollower), standing at its stops for their dwell times)
+//! and the RTDAS driver gets the advice of a plan whose envelope is the cycle itself.
+//!
+//! The road is level and straight, one segment per moving cycle step (the cycle's grade, if
+//! any, per step), with a short run-out beyond the end. The planner's envelope ("what the
+//! driver would drive anyway") is, per segment, the higher of the cycle's speeds at its two
+//! ends; its critical points are the cycle's stops and the end of the cycle (speed 0).
+//! Every slow-down of the cycle is an envelope drop the profile meets: a release point
+//! wherever coasting (or regeneration) to the lower speed takes longer than the cycle's
+//! own deceleration, as FASTSim's coast-to-stop maneuver, but with the advisory's
+//! limits (no harder braking than the driver's comfortable braking at the end of a coast).
+
+use rtdas_horizon::{Horizon, HorizonError, Segment};
+use rtdas_planner::critical_points::{CriticalKind, CriticalPoint};
+use rtdas_vehicle::Vehicle;
+
+use crate::comparison::{compare_on, planner, Comparison, ComparisonError, ComparisonSettings};
+use crate::cycle::TimeCycle;
+use crate::distance_trace::DistanceTrace;
+
+/// Level road beyond the end of the cycle, m (the car stops at the end within the stop
+/// tolerance; the road must not end under it).
+pub const CYCLE_RUN_OUT_M: f64 = 50.0;
+
+/// A stop of the cycle closer than this to its start is where the car stands at the start,
+/// not a critical point, m.
+const START_STOP_M: f64 = 1.0;
+
+/// The road, envelope and critical points of a cycle's distance trace.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CycleRoad {
+    /// The level road: one segment per moving step, plus the run-out.
+    pub horizon: Horizon,
+    /// The envelope: the higher speed at each segment's ends, m/s.
+    pub cruise_speed_mps: Vec<f64>,
+    /// The cycle's stops and its end, in offset order.
+    pub critical_points: Vec<CriticalPoint>,
+}
+
+impl CycleRoad {
+    /// The road of `trace` (a cycle's [`DistanceTrace::from_time_cycle`]) with the grade
+    /// `grade_at(offset_m)` (rise over run) of each segment at its start.
+    pub fn new(trace: &DistanceTrace, grade_at: impl Fn(f64) -> f64) -> Result<Self, HorizonError> {
+        let (offsets_m, speeds_mps) = (trace.offset_m(), trace.speed_mps());
+        let mut segments = Vec::with_capacity(offsets_m.len());
+        let mut cruise_speed_mps = Vec::with_capacity(offsets_m.len());
+        for i in 1..offsets_m.len() {
+            segments.push(
+                Segment::straight(offsets_m[i] - offsets_m[i - 1])
+                    .with_slope_percent(100.0 * grade_at(offsets_m[i - 1])),
+            );
+            cruise_speed_mps.push(speeds_mps[i].max(speeds_mps[i - 1]));
+        }
+        segments.push(Segment::straight(CYCLE_RUN_OUT_M));
+        cruise_speed_mps.push(speeds_mps[speeds_mps.len() - 1]);
+        let horizon = Horizon::new(segments, Vec::new())?;
+        let mut critical_points: Vec<CriticalPoint> = trace
+            .stops()
+            .iter()
+            .filter(|stop| stop.offset_m >= START_STOP_M)
+            .map(|stop| CriticalPoint {
+                offset_m: stop.offset_m,
+                speed_mps: 0.0,
+                kind: CriticalKind::Stop,
+                reason: format!("the cycle stops for {:.0} s", stop.dwell_s),
+            })
+            .collect();
+        let end_m = trace.length_m();
+        if critical_points
+            .last()
+            .is_none_or(|last| end_m - last.offset_m >= START_STOP_M)
+        {
+            critical_points.push(CriticalPoint {
+                offset_m: end_m,
+                speed_mps: 0.0,
+                kind: CriticalKind::EndOfRoute,
+                reason: "end of the cycle".to_owned(),
+            });
+        }
+        Ok(CycleRoad {
+            horizon,
+            cruise_speed_mps,
+            critical_points,
+        })
+    }
+}
+
+/// Runs `cycle` as a distance-based trace with and without the advice (see the module
+/// documentation).
+pub fn compare_cycle(
+    vehicle: &Vehicle,
+    cycle: &TimeCycle,
+    settings: &ComparisonSettings,
+) -> Result<Comparison, ComparisonError> {
+    let trace = DistanceTrace::from_time_cycle(cycle)?;
+    let (time_s, grade) = (cycle.time_s(), cycle.grade());
+    // The grade of the cycle step that reaches each offset (FASTSim: step i has grade i).
+    let mut reached_m = Vec::with_capacity(cycle.len());
+    let mut offset_m = 0.0;
+    for i in 1..cycle.len() {
+        offset_m +=
+            0.5 * (cycle.speed_mps()[i] + cycle.speed_mps()[i - 1]) * (time_s[i] - time_s[i - 1]);
+        reached_m.push(offset_m);
+    }
+    let grade_at = |at_m: f64| {
+        let step = reached_m.partition_point(|&reached| reached <= at_m);
+        grade.get(step + 1).copied().unwrap_or(0.0)
+    };
+    let road = CycleRoad::new(&trace, grade_at).map_err(ComparisonError::Road)?;
+    let plan = planner(vehicle, settings)?.plan_with(
+        &road.horizon,
+        road.cruise_speed_mps,
+        road.critical_points,
+    );
+    compare_on(vehicle, &road.horizon, &plan, &trace, settings)
+}
