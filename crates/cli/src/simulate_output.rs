@@ -85,10 +85,9 @@ fn thinned(trace: &Trace) -> Vec<TraceSample> {
     let spacing_m = length_m / PLOT_SAMPLES as f64;
     let mut kept: Vec<TraceSample> = Vec::with_capacity(PLOT_SAMPLES + 2);
     for sample in &trace.samples {
-        if kept
-            .last()
-            .is_none_or(|last| sample.position_m - last.position_m >= spacing_m)
-        {
+        if kept.last().map_or(true, |last| {
+            sample.position_m - last.position_m >= spacing_m
+        }) {
             kept.push(*sample);
         }
     }
@@ -108,8 +107,15 @@ fn colour_of(run: &str) -> RGBColor {
     }
 }
 
-/// One panel: `value` of each run's samples against distance (km), with `extra` lines
-/// (label, colour, points) drawn first.
+/// A labelled line of (km, value) points.
+struct Line<'a> {
+    label: &'a str,
+    colour: RGBColor,
+    points: Vec<(f64, f64)>,
+}
+
+/// One panel: `value` of each run's samples against distance (km), with an `extra` line
+/// drawn first.
 fn panel<DB: plotters::prelude::DrawingBackend>(
     area: &plotters::drawing::DrawingArea<DB, plotters::coord::Shift>,
     caption: &str,
@@ -117,10 +123,10 @@ fn panel<DB: plotters::prelude::DrawingBackend>(
     length_km: f64,
     runs: &[(&str, Vec<TraceSample>)],
     value: impl Fn(&TraceSample) -> f64,
-    extra: Option<(&str, RGBColor, Vec<(f64, f64)>)>,
+    extra: Option<Line<'_>>,
 ) -> Result<()> {
-    let mut top = extra.as_ref().map_or(0.0_f64, |(_, _, points)| {
-        points.iter().map(|p| p.1).fold(0.0, f64::max)
+    let mut top = extra.as_ref().map_or(0.0_f64, |line| {
+        line.points.iter().map(|p| p.1).fold(0.0, f64::max)
     });
     let mut bottom = f64::INFINITY;
     for (_, samples) in runs {
@@ -153,7 +159,12 @@ fn panel<DB: plotters::prelude::DrawingBackend>(
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(|error| anyhow!("{error}"))?;
-    if let Some((label, colour, points)) = extra {
+    if let Some(Line {
+        label,
+        colour,
+        points,
+    }) = extra
+    {
         chart
             .draw_series(LineSeries::new(points, colour.stroke_width(2)))
             .map_err(|error| anyhow!("{error}"))?
@@ -219,7 +230,11 @@ pub fn draw(
         length_km,
         &thin,
         |sample| mps_to_kmh(sample.speed_mps),
-        Some(("deceleration profile", PROFILE_COLOUR, profile)),
+        Some(Line {
+            label: "deceleration profile",
+            colour: PROFILE_COLOUR,
+            points: profile,
+        }),
     )?;
     let grams_per_j = 1000.0 / vehicle.engine.fuel.lower_heating_value_j_per_kg;
     panel(

@@ -234,7 +234,7 @@ fn trace_and_plot_are_written_with_every_step() {
 
 #[test]
 fn compliance_and_reaction_time_options() {
-    let run = |extra: &[&str]| {
+    let args_with = |extra: &[&'static str]| {
         let mut args = vec![
             "simulate",
             "--horizon",
@@ -246,8 +246,9 @@ fn compliance_and_reaction_time_options() {
             "json",
         ];
         args.extend_from_slice(extra);
-        json_of(&args)
+        args
     };
+    let run = |extra: &[&'static str]| json_of(&args_with(extra));
     let none = run(&["--compliance", "0"]);
     assert_eq!(number(&none, "advices"), 0.0);
     assert_eq!(none["baseline"], none["rtdas"]);
@@ -258,16 +259,7 @@ fn compliance_and_reaction_time_options() {
     assert!(number(&seeded, "advices") < number(&all, "advices"));
     let late = run(&["--reaction-time-s", "1.5"]);
     assert!(number(&late["rtdas"], "fuel_j") > number(&all["rtdas"], "fuel_j"));
-    let output = rtdas(&[
-        "simulate",
-        "--horizon",
-        "test-data/horizons/mountain-road.json",
-        "--vehicle",
-        "vehicles/ice-compact.toml",
-        "--compare",
-        "--compliance",
-        "1.5",
-    ]);
+    let output = rtdas(&args_with(&["--compliance", "1.5"]));
     assert!(!output.status.success());
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(stderr.contains("--compliance 1.5"), "{stderr}");

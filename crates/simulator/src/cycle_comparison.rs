@@ -70,7 +70,7 @@ impl CycleRoad {
         let end_m = trace.length_m();
         if critical_points
             .last()
-            .is_none_or(|last| end_m - last.offset_m >= START_STOP_M)
+            .map_or(true, |last| end_m - last.offset_m >= START_STOP_M)
         {
             critical_points.push(CriticalPoint {
                 offset_m: end_m,

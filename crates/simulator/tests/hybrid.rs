@@ -370,9 +370,8 @@ fn energy_management_settings_are_checked_with_key_and_value() {
             TraceFollower::new(&trace, StopSettings::default()),
             PidGains::default(),
         );
-        let error = Simulation::new(&vehicle, Road::new(&horizon), driver, settings)
-            .err()
-            .expect("refused");
+        let error =
+            Simulation::new(&vehicle, Road::new(&horizon), driver, settings).expect_err("refused");
         assert!(matches!(error, SettingsError::OutOfRange { .. }));
         assert!(error.to_string().starts_with(message), "{error}");
     }
