@@ -10,7 +10,9 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
-use rtdas_simulator::{baseline_run, compare, compare_cycle, planner, ComparisonSettings};
+use rtdas_simulator::{
+    baseline_run, compare, compare_cycle, planner, ChargeBalance, ComparisonSettings,
+};
 use serde_json::{json, Value};
 
 use crate::cli::{CoastModeArg, RegenModelArg};
@@ -64,6 +66,11 @@ pub struct SimulateArgs {
     /// Seed of the choice of advices followed (without it they are spread evenly).
     #[arg(long, value_name = "N")]
     pub compliance_seed: Option<u64>,
+    /// A hybrid's runs start at the vehicle file's state of charge (and the fuel is compared
+    /// after the state-of-charge correction) instead of where they end (charge-balanced,
+    /// found by trial runs).
+    #[arg(long)]
+    pub no_charge_balance: bool,
     /// Write every step of each run as CSV.
     #[arg(long, value_name = "FILE")]
     pub trace: Option<PathBuf>,
@@ -125,6 +132,9 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     settings.rtdas.reaction_delay_s = args.reaction_time_s;
     settings.rtdas.compliance = args.compliance;
     settings.rtdas.compliance_seed = args.compliance_seed;
+    if args.no_charge_balance {
+        settings.charge_balance = ChargeBalance::Off;
+    }
     if let Some(routed) = &routed {
         eprintln!("{}\nMap data {}", routed.label, rtdas_map::OSM_ATTRIBUTION);
     }

@@ -165,8 +165,9 @@ fn a_hybrid_on_the_corpus_and_the_routes() {
                 number(report, "initial_state_of_charge"),
                 number(report, "final_state_of_charge"),
             );
+            // Charge-balanced: each run ends where it starts.
             assert!(
-                (0.4..=0.8).contains(&last) && initial == 0.6,
+                (0.4..=0.8).contains(&last) && (last - initial).abs() <= 1e-3,
                 "{what}: {report}"
             );
             // The correction: chemical energy lost at the stated fuel per joule.

@@ -7,12 +7,13 @@ use rtdas_horizon::Horizon;
 use rtdas_planner::profile::ProfilePoint;
 use rtdas_planner::style::DriverStyle;
 use rtdas_planner::{CoastMode, DecelerationModelKind, Plan, PlanError, Planner, RegenModel};
-use rtdas_vehicle::Vehicle;
+use rtdas_vehicle::{Powertrain, Vehicle};
 use serde::Serialize;
 use thiserror::Error;
 
 use crate::advisor::PlanAdvisor;
 use crate::baseline::{human_trace, HumanDriverSettings};
+use crate::charge_balance::{balance, ChargeBalance};
 use crate::distance_trace::{DistanceTrace, TraceError};
 use crate::driver::{Driver, PidDriver, PidGains};
 use crate::road::Road;
@@ -68,6 +69,9 @@ pub struct ComparisonSettings {
     pub simulation: SimulationSettings,
     /// Time allowed per run, s.
     pub max_time_s: f64,
+    /// Whether a hybrid's runs are charge-balanced (default: balanced; the fuel of each run
+    /// is also corrected for what imbalance is left).
+    pub charge_balance: ChargeBalance,
 }
 
 impl ComparisonSettings {
@@ -76,7 +80,8 @@ impl ComparisonSettings {
     /// comfortable braking plus 0.5 m/s^2 of room to correct towards the profile (on a
     /// hybrid's regeneration stretches the vehicle's cap itself), the exact regeneration
     /// model for a hybrid's plan, the
-    /// seed's trigger (no lead), 0.1 s steps, 3 hours per run.
+    /// seed's trigger (no lead), 0.1 s steps, 3 hours per run, a hybrid's runs
+    /// charge-balanced.
     pub fn new(vehicle: &Vehicle, style: DriverStyle) -> Self {
         let rtdas = RtdasSettings {
             max_deceleration_mps2: vehicle
@@ -95,6 +100,7 @@ impl ComparisonSettings {
             advisor_lead_s: 0.0,
             simulation: SimulationSettings::default(),
             max_time_s: 3.0 * 3600.0,
+            charge_balance: ChargeBalance::balanced(),
         }
     }
 }
@@ -158,18 +164,70 @@ pub struct Comparison {
     pub profile: Vec<ProfilePoint>,
 }
 
-/// Runs `driver` to the end; returns the report, the trace, the driver and the largest
-/// deceleration over the steps where `advising` says the driver followed advice.
+/// What one run gives: its report, its trace, the driver and the largest deceleration over
+/// the steps where the driver followed advice.
+type Run<D> = (SimulationReport, Trace, D, f64);
+
+/// Runs the driver `make_driver` makes to the end, charge-balanced if the settings say so
+/// and the vehicle is a hybrid; `advising` says when the driver followed advice.
 fn drive<D: Driver>(
     vehicle: &Vehicle,
     horizon: &Horizon,
-    driver: D,
+    make_driver: impl Fn() -> D,
     settings: &ComparisonSettings,
     run: &'static str,
     advising: impl Fn(&D) -> bool,
-) -> Result<(SimulationReport, Trace, D, f64), ComparisonError> {
+) -> Result<Run<D>, ComparisonError> {
+    let once = |simulation: SimulationSettings| {
+        drive_once(
+            vehicle,
+            horizon,
+            make_driver(),
+            simulation,
+            settings,
+            run,
+            &advising,
+        )
+    };
+    match (settings.charge_balance, &vehicle.powertrain) {
+        (
+            ChargeBalance::Balanced {
+                tolerance,
+                max_runs,
+            },
+            Powertrain::ParallelHybrid { battery, .. },
+        ) => {
+            let initial = settings
+                .simulation
+                .initial_state_of_charge
+                .unwrap_or(battery.initial_state_of_charge);
+            let window = (battery.min_state_of_charge, battery.max_state_of_charge);
+            let (result, _, _) = balance(initial, window, tolerance, max_runs, |start| {
+                let result = once(SimulationSettings {
+                    initial_state_of_charge: Some(start),
+                    ..settings.simulation
+                })?;
+                let end = result.0.final_state_of_charge.unwrap_or(start);
+                Ok::<_, ComparisonError>((result, end))
+            })?;
+            Ok(result)
+        }
+        _ => once(settings.simulation),
+    }
+}
+
+/// Runs `driver` to the end once with `simulation_settings`.
+fn drive_once<D: Driver>(
+    vehicle: &Vehicle,
+    horizon: &Horizon,
+    driver: D,
+    simulation_settings: SimulationSettings,
+    settings: &ComparisonSettings,
+    run: &'static str,
+    advising: &impl Fn(&D) -> bool,
+) -> Result<Run<D>, ComparisonError> {
     let mut advised_max_deceleration_mps2 = 0.0_f64;
-    let mut simulation = Simulation::new(vehicle, Road::new(horizon), driver, settings.simulation)?;
+    let mut simulation = Simulation::new(vehicle, Road::new(horizon), driver, simulation_settings)?;
     let mut trace = Trace {
         samples: vec![TraceSample {
             state_of_charge: simulation.state_of_charge(),
@@ -209,10 +267,12 @@ pub fn baseline_run(
     settings: &ComparisonSettings,
 ) -> Result<(SimulationReport, Trace), ComparisonError> {
     let trace = human_trace(horizon, &settings.style, &settings.human)?;
-    let driver = PidDriver::new(
-        TraceFollower::new(&trace, StopSettings::default()),
-        PidGains::default(),
-    );
+    let driver = || {
+        PidDriver::new(
+            TraceFollower::new(&trace, StopSettings::default()),
+            PidGains::default(),
+        )
+    };
     let (report, trace, _, _) = drive(vehicle, horizon, driver, settings, "baseline", |_| false)?;
     Ok((report, trace))
 }
@@ -254,7 +314,7 @@ pub fn compare_on(
     let (baseline, baseline_trace, _, _) = drive(
         vehicle,
         horizon,
-        baseline_driver(),
+        baseline_driver,
         settings,
         "baseline",
         |_| false,
@@ -263,11 +323,13 @@ pub fn compare_on(
         coast_mode: settings.coast_mode,
         ..settings.rtdas
     };
-    let driver = RtdasDriver::new(
-        baseline_driver(),
-        PlanAdvisor::new(plan, settings.advisor_lead_s),
-        rtdas_settings,
-    );
+    let driver = || {
+        RtdasDriver::new(
+            baseline_driver(),
+            PlanAdvisor::new(plan, settings.advisor_lead_s),
+            rtdas_settings,
+        )
+    };
     let (rtdas, rtdas_trace, driver, advised_max_deceleration_mps2) = drive(
         vehicle,
         horizon,

@@ -19,6 +19,7 @@
 pub mod advisor;
 pub mod baseline;
 pub mod battery;
+pub mod charge_balance;
 pub mod coast_down;
 pub mod comparison;
 pub mod cycle;
@@ -46,6 +47,7 @@ pub mod trace;
 pub use crate::advisor::{Advice, Advisor, PlanAdvisor};
 pub use crate::baseline::{human_trace, HumanDriverSettings};
 pub use crate::battery::BatteryState;
+pub use crate::charge_balance::ChargeBalance;
 pub use crate::coast_down::CoastDown;
 pub use crate::comparison::{
     baseline_run, compare, compare_on, planner, Comparison, ComparisonError, ComparisonEvent,

@@ -30,6 +30,9 @@ pub struct SimulationSettings {
     pub initial_speed_mps: f64,
     /// A hybrid's energy management (ignored for a conventional car).
     pub energy_management: EnergyManagement,
+    /// A hybrid's state of charge at the start instead of the vehicle file's (`None`:
+    /// the file's; ignored for a conventional car).
+    pub initial_state_of_charge: Option<f64>,
 }
 
 impl Default for SimulationSettings {
@@ -40,6 +43,7 @@ impl Default for SimulationSettings {
             full_load_knee_fraction: DEFAULT_FULL_LOAD_KNEE_FRACTION,
             initial_speed_mps: 0.0,
             energy_management: EnergyManagement::default(),
+            initial_state_of_charge: None,
         }
     }
 }
@@ -201,10 +205,23 @@ impl<'r, D: Driver> Simulation<'r, D> {
                 electric_machine,
                 battery,
             } => {
+                let mut battery = battery.clone();
+                if let Some(initial) = settings.initial_state_of_charge {
+                    if !(battery.min_state_of_charge..=battery.max_state_of_charge)
+                        .contains(&initial)
+                    {
+                        return Err(SettingsError::OutOfRange {
+                            name: "initial_state_of_charge",
+                            value: initial,
+                            problem: "must be within the battery's state-of-charge window",
+                        });
+                    }
+                    battery.initial_state_of_charge = initial;
+                }
                 let hybrid = HybridPowertrain::new(
                     vehicle,
                     electric_machine,
-                    battery,
+                    &battery,
                     settings.full_load_knee_fraction,
                     settings.energy_management,
                     settings.time_step_s,

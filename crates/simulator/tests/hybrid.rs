@@ -429,3 +429,37 @@ fn rtdas_mode_on_the_corpus_horizons_meets_the_critical_speeds_within_the_limits
         }
     }
 }
+
+#[test]
+fn charge_balanced_runs_end_where_they_start_and_agree_with_the_correction() {
+    let vehicle = hybrid();
+    let horizon = Horizon::from_json_str(&repo_file("test-data/horizons/town-and-motorway.json"))
+        .expect("horizon");
+    let mut settings = ComparisonSettings::new(&vehicle, DriverStyle::normal());
+    settings.charge_balance = rtdas_simulator::ChargeBalance::Off;
+    let corrected = compare(&vehicle, &horizon, &settings).expect("comparison");
+    settings.charge_balance = rtdas_simulator::ChargeBalance::balanced();
+    let balanced = compare(&vehicle, &horizon, &settings).expect("comparison");
+    for (run, report) in [("baseline", &balanced.baseline), ("rtdas", &balanced.rtdas)] {
+        let (start, end) = (
+            report.initial_state_of_charge.expect("soc"),
+            report.final_state_of_charge.expect("soc"),
+        );
+        println!(
+            "{run}: balanced at SOC {start:.4} -> {end:.4}, {:.1} g ({:.1} g corrected)",
+            report.fuel.fuel_g,
+            report.soc_corrected_fuel_j / report.fuel.fuel_j * report.fuel.fuel_g
+        );
+        assert!((end - start).abs() <= 1e-3, "{run}: {start} -> {end}");
+    }
+    println!(
+        "saved {:.2} % balanced (raw {:.2} %) against {:.2} % corrected, {:.2} % raw from SOC 0.6",
+        balanced.savings_percent,
+        balanced.raw_savings_percent,
+        corrected.savings_percent,
+        corrected.raw_savings_percent
+    );
+    assert!(balanced.savings_percent > 0.0);
+    // Balanced runs need next to no correction.
+    assert!((balanced.savings_percent - balanced.raw_savings_percent).abs() < 1.0);
+}
