@@ -1,5 +1,6 @@
-//! RTDAS mode in closed loop: a conventional car whose driver honours the planner's
-//! release points arrives at each critical speed within 1 km/h, decelerates within the
+//! RTDAS mode in closed loop: a conventional car (and the parallel hybrid, regenerating
+//! along the profile) whose driver honours the planner's release points arrives at each
+//! critical speed within 1 km/h, decelerates within the
 //! plan's limits while advised, and burns less fuel than the same driver without advice
 //! over the same distance.
 
@@ -266,5 +267,47 @@ fn the_advisor_reads_the_profile_at_its_points() {
             point.offset_m
         );
         assert_eq!(mode, point.mode, "at {} m", point.offset_m);
+    }
+}
+
+#[test]
+fn a_hybrid_honouring_the_release_points_meets_the_critical_speeds() {
+    let hybrid =
+        Vehicle::from_toml_str(&repo_file("vehicles/hybrid-thesis.toml")).expect("vehicle");
+    for name in HORIZONS {
+        let horizon =
+            Horizon::from_json_str(&repo_file(&format!("test-data/horizons/{name}.json")))
+                .expect("horizon");
+        let without = drive(&hybrid, &horizon, None);
+        // The coasting mode does not apply: a hybrid plans with regeneration.
+        let with = drive(&hybrid, &horizon, Some(CoastMode::Neutral));
+        let worst_kmh = with
+            .arrivals
+            .iter()
+            .map(|&(_, v, arrival)| (arrival - v).abs() * 3.6)
+            .fold(0.0, f64::max);
+        println!(
+            "{name} hybrid: {} advices, worst |arrival - critical| {worst_kmh:.2} km/h, advised max deceleration {:.2} m/s^2, fuel corrected {:.1} g vs {:.1} g, SOC {:.3} vs {:.3}, friction brake {:.0} kJ vs {:.0} kJ",
+            with.advices,
+            with.advised_max_deceleration_mps2,
+            with.report.soc_corrected_fuel_j / with.report.fuel.fuel_j * with.report.fuel.fuel_g,
+            without.report.soc_corrected_fuel_j / without.report.fuel.fuel_j
+                * without.report.fuel.fuel_g,
+            with.report.final_state_of_charge.unwrap_or(f64::NAN),
+            without.report.final_state_of_charge.unwrap_or(f64::NAN),
+            with.report.friction_brake_energy_j / 1e3,
+            without.report.friction_brake_energy_j / 1e3,
+        );
+        assert!(with.advices > 0);
+        assert_eq!(with.arrivals.len(), with.advices);
+        assert!(worst_kmh <= 1.0, "{name}: {worst_kmh} km/h");
+        let limit_mps2 = hybrid
+            .max_deceleration_mps2
+            .max(DriverStyle::normal().comfortable_braking_mps2)
+            + CORRECTION_MPS2;
+        assert!(with.advised_max_deceleration_mps2 <= limit_mps2 + 0.1);
+        assert!((with.report.distance_m - without.report.distance_m).abs() < 1.0);
+        assert!(with.report.soc_corrected_fuel_j < without.report.soc_corrected_fuel_j);
+        assert!(with.report.friction_brake_energy_j < without.report.friction_brake_energy_j);
     }
 }
