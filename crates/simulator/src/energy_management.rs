@@ -15,6 +15,9 @@
 //!    No shifting while the clutch slips (pulling away below idle speed).
 //! 3. **Boost**: what the engine cannot give at full load the machine adds.
 //!
+//! Where the engine cannot run (the gearbox input above its maximum speed) the machine
+//! drives alone, within its limits.
+//!
 //! With the accelerator released the engine is declutched and stopped (engine stop-start,
 //! restart energy not modelled) and the machine idles; the brake pedal is a deceleration
 //! demand that regeneration serves first and the friction brakes complete (blended
@@ -97,14 +100,17 @@ impl EnergyManagement {
         } else {
             self.electric_only_max_power_w
         };
-        if demand_nm <= limits.motor_max_nm
-            && demand_nm * omega <= threshold_w
-            && state_of_charge > min + self.electric_only_reserve
+        // Electric only, also whenever the engine cannot run (above its maximum speed).
+        let engine_cannot_run = limits.engine_max_nm <= 0.0;
+        if engine_cannot_run
+            || (demand_nm <= limits.motor_max_nm
+                && demand_nm * omega <= threshold_w
+                && state_of_charge > min + self.electric_only_reserve)
         {
             return TorqueSplit {
                 engine_on: false,
                 engine_nm: 0.0,
-                machine_nm: demand_nm,
+                machine_nm: demand_nm.min(limits.motor_max_nm),
             };
         }
         let half_window = 0.5 * (max - min);
@@ -130,5 +136,61 @@ impl EnergyManagement {
             engine_nm,
             machine_nm,
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{EnergyManagement, SplitLimits};
+
+    const WINDOW: (f64, f64) = (0.4, 0.8);
+    const TARGET: f64 = 0.6;
+
+    fn limits(omega: f64) -> SplitLimits {
+        SplitLimits {
+            input_speed_rad_per_s: omega,
+            engine_max_nm: 190.0,
+            motor_max_nm: 80.0,
+            generator_max_nm: 80.0,
+            slipping: false,
+        }
+    }
+
+    #[test]
+    fn the_rules_by_hand() {
+        let ems = EnergyManagement::default();
+        // 40 Nm at 200 rad/s = 8 kW: electric only (threshold 10 kW).
+        let split = ems.split(40.0, &limits(200.0), 0.6, WINDOW, TARGET, false);
+        assert!(!split.engine_on && split.machine_nm == 40.0 && split.engine_nm == 0.0);
+        // ... but a running engine keeps running above 8 kW (hysteresis), and at the
+        // target there is no shift.
+        let split = ems.split(45.0, &limits(200.0), 0.6, WINDOW, TARGET, true);
+        assert!(split.engine_on && split.engine_nm == 45.0 && split.machine_nm == 0.0);
+        // Below the reserve (0.4 + 0.05) no electric driving.
+        assert!(
+            ems.split(10.0, &limits(200.0), 0.44, WINDOW, TARGET, false)
+                .engine_on
+        );
+        // At the window's minimum the full 10 kW shift: 50 Nm at 200 rad/s charging.
+        let split = ems.split(60.0, &limits(200.0), 0.4, WINDOW, TARGET, true);
+        assert!((split.machine_nm + 50.0).abs() < 1e-12 && (split.engine_nm - 110.0).abs() < 1e-12);
+        // Half-way to the target, half the shift; above it the machine assists.
+        let split = ems.split(60.0, &limits(200.0), 0.5, WINDOW, TARGET, true);
+        assert!((split.machine_nm + 25.0).abs() < 1e-12);
+        let split = ems.split(60.0, &limits(200.0), 0.7, WINDOW, TARGET, true);
+        assert!((split.machine_nm - 25.0).abs() < 1e-12 && (split.engine_nm - 35.0).abs() < 1e-12);
+        // Charging never takes the engine past full load.
+        let split = ems.split(170.0, &limits(200.0), 0.4, WINDOW, TARGET, true);
+        assert!((split.engine_nm - 190.0).abs() < 1e-12 && (split.machine_nm + 20.0).abs() < 1e-12);
+        // Boost: 250 Nm is the engine's 190 plus 60 of the machine.
+        let split = ems.split(250.0, &limits(200.0), 0.6, WINDOW, TARGET, true);
+        assert!(split.engine_nm == 190.0 && (split.machine_nm - 60.0).abs() < 1e-12);
+        // An engine that cannot run: the machine alone, within its limit.
+        let no_engine = SplitLimits {
+            engine_max_nm: 0.0,
+            ..limits(700.0)
+        };
+        let split = ems.split(120.0, &no_engine, 0.6, WINDOW, TARGET, true);
+        assert!(!split.engine_on && split.machine_nm == 80.0);
     }
 }
