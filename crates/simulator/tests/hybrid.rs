@@ -423,9 +423,21 @@ fn rtdas_mode_on_the_corpus_horizons_meets_the_critical_speeds_within_the_limits
             );
             assert!(comparison.savings_percent > 0.0);
             assert!(rtdas.friction_brake_energy_j < baseline.friction_brake_energy_j);
-            // The trace carries the battery.
-            let last = comparison.rtdas_trace.samples.last().expect("samples");
+            // The trace carries the battery: its last state of charge is the report's, its
+            // terminal power over the steps adds up to the report's electrical energy.
+            let samples = &comparison.rtdas_trace.samples;
+            let last = samples.last().expect("samples");
             assert_eq!(last.state_of_charge, rtdas.final_state_of_charge);
+            let electrical_j: f64 = samples
+                .windows(2)
+                .map(|pair| pair[1].battery_power_w * (pair[1].time_s - pair[0].time_s))
+                .sum();
+            assert!(
+                (electrical_j - rtdas.electrical_energy_j).abs()
+                    <= 1e-6 * (rtdas.electrical_energy_j.abs() + rtdas.battery_charged_j),
+                "{electrical_j} J vs {} J",
+                rtdas.electrical_energy_j
+            );
         }
     }
 }
