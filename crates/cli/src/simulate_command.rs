@@ -1,7 +1,9 @@
-//! `rtdas simulate`: the validation simulation (seed ch. 6) of a conventional car on a
-//! horizon or route: the baseline human-like driver alone, and with `--compare` also in
-//! RTDAS mode (releasing at the planner's release points), with fuel, time and per
-//! release point the fuel saved and seconds lost.
+//! `rtdas simulate`: the validation simulation (seed ch. 6) of a conventional car or a
+//! parallel hybrid on a horizon or route: the baseline human-like driver alone, and with
+//! `--compare` also in RTDAS mode (releasing at the planner's release points), with fuel
+//! (raw and, for a hybrid, corrected for the change in state of charge), time and per
+//! release point the fuel saved and seconds lost; `--trace` writes every step as CSV,
+//! `--plot` draws speeds, profile and cumulative fuel against distance.
 
 use std::io::{self, Write};
 use std::path::PathBuf;
@@ -9,14 +11,14 @@ use std::path::PathBuf;
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
 use rtdas_simulator::{
-    compare, human_trace, ComparisonSettings, PidDriver, PidGains, Road, Simulation, StopSettings,
-    TraceFollower,
+    baseline_run, compare, compare_cycle, planner, ChargeBalance, ComparisonSettings,
 };
 use serde_json::{json, Value};
 
-use crate::cli::CoastModeArg;
+use crate::cli::{CoastModeArg, RegenModelArg};
 use crate::horizon_source::{self, MapArgs};
 use crate::load;
+use crate::simulate_output;
 use crate::table::Table;
 
 /// Output formats of `simulate`.
@@ -31,21 +33,51 @@ pub enum SimulateFormat {
 /// Arguments of `simulate`.
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
-    /// Horizon file (JSON); or give a route instead.
+    /// Horizon file (JSON); or give a route or a drive cycle instead.
     #[arg(long, value_name = "FILE")]
     pub horizon: Option<PathBuf>,
+    /// A time-based drive cycle (CSV, as `rtdas cycle` reads) replayed as a distance-based
+    /// trace, with the cycle's stops and slow-downs as what the plan advises on (needs
+    /// `--compare`).
+    #[arg(long, value_name = "FILE", conflicts_with = "horizon")]
+    pub cycle: Option<PathBuf>,
     /// A route instead of a horizon file.
     #[command(flatten)]
     pub map: MapArgs,
-    /// Vehicle file (TOML); conventional cars only so far.
+    /// Vehicle file (TOML): a conventional car or a parallel hybrid.
     #[arg(long, value_name = "FILE")]
     pub vehicle: PathBuf,
     /// Driver style: eco, normal, sporty, or a style TOML file.
     #[arg(long, value_name = "STYLE", default_value = "normal")]
     pub style: String,
-    /// How the car coasts when released.
+    /// How a conventional car coasts when released.
     #[arg(long, value_enum, default_value = "neutral")]
     pub coast_mode: CoastModeArg,
+    /// A hybrid's deceleration model for the plan.
+    #[arg(long, value_enum, default_value = "exact")]
+    pub regen_model: RegenModelArg,
+    /// The driver's reaction time to an advice, s (the foot leaves the pedal this long after
+    /// the advice).
+    #[arg(long, value_name = "S", default_value_t = 0.0)]
+    pub reaction_time_s: f64,
+    /// Fraction of advices the driver follows, [0, 1].
+    #[arg(long, value_name = "FRACTION", default_value_t = 1.0)]
+    pub compliance: f64,
+    /// Seed of the choice of advices followed (without it they are spread evenly).
+    #[arg(long, value_name = "N")]
+    pub compliance_seed: Option<u64>,
+    /// A hybrid's runs start at the vehicle file's state of charge (and the fuel is compared
+    /// after the state-of-charge correction) instead of where they end (charge-balanced,
+    /// found by trial runs).
+    #[arg(long)]
+    pub no_charge_balance: bool,
+    /// Write every step of each run as CSV.
+    #[arg(long, value_name = "FILE")]
+    pub trace: Option<PathBuf>,
+    /// Draw the speed of each run, the profile and the cumulative fuel against distance
+    /// (SVG).
+    #[arg(long, value_name = "FILE")]
+    pub plot: Option<PathBuf>,
     /// Simulation time step, s.
     #[arg(long, value_name = "S", default_value_t = 0.1)]
     pub time_step_s: f64,
@@ -59,45 +91,101 @@ pub struct SimulateArgs {
 
 /// Runs `rtdas simulate`.
 pub fn run(args: &SimulateArgs) -> Result<()> {
-    let (horizon, routed) = horizon_source::horizon(args.horizon.as_deref(), &args.map)?;
+    let cycle = match &args.cycle {
+        Some(path) => {
+            if !args.compare {
+                anyhow::bail!(
+                    "--cycle drives the cycle with and without the advice: add --compare"
+                );
+            }
+            Some(load::cycle(path)?)
+        }
+        None => None,
+    };
+    let (horizon, routed) = match &cycle {
+        // The cycle's own road is built by `compare_cycle`; this one only fills the report.
+        Some(cycle) => (
+            rtdas_simulator::cycle_horizon(
+                cycle,
+                rtdas_simulator::cycle_comparison::CYCLE_RUN_OUT_M,
+            )
+            .context("cannot build the road of the cycle")?,
+            None,
+        ),
+        None => horizon_source::horizon(args.horizon.as_deref(), &args.map)?,
+    };
     let vehicle = load::vehicle(&args.vehicle)?;
     let style = load::style(&args.style)?;
+    if !(0.0..=1.0).contains(&args.compliance) {
+        anyhow::bail!("--compliance {}: must be in [0, 1]", args.compliance);
+    }
+    if !(args.reaction_time_s >= 0.0 && args.reaction_time_s.is_finite()) {
+        anyhow::bail!(
+            "--reaction-time-s {}: must be at or above 0",
+            args.reaction_time_s
+        );
+    }
     let mut settings = ComparisonSettings::new(&vehicle, style);
     settings.coast_mode = args.coast_mode.into();
+    settings.regen_model = args.regen_model.into();
     settings.simulation.time_step_s = args.time_step_s;
+    settings.rtdas.reaction_delay_s = args.reaction_time_s;
+    settings.rtdas.compliance = args.compliance;
+    settings.rtdas.compliance_seed = args.compliance_seed;
+    if args.no_charge_balance {
+        settings.charge_balance = ChargeBalance::Off;
+    }
     if let Some(routed) = &routed {
         eprintln!("{}\nMap data {}", routed.label, rtdas_map::OSM_ATTRIBUTION);
     }
     let cannot = || format!("cannot simulate {}", args.vehicle.display());
-    let document = if args.compare {
-        let comparison = compare(&vehicle, &horizon, &settings).with_context(cannot)?;
-        let mut document = serde_json::to_value(&comparison)?;
-        document["vehicle"] = json!(vehicle.name);
-        document["horizon_length_m"] = json!(horizon.length_m());
-        document
-    } else {
-        let trace = human_trace(&horizon, &settings.style, &settings.human)
-            .context("cannot build the baseline driver's trace")?;
-        let driver = PidDriver::new(
-            TraceFollower::new(&trace, StopSettings::default()),
-            PidGains::default(),
-        );
-        let mut simulation =
-            Simulation::new(&vehicle, Road::new(&horizon), driver, settings.simulation)
-                .with_context(cannot)?;
-        let report = simulation.run(settings.max_time_s);
-        if !simulation.finished() {
-            anyhow::bail!(
-                "the baseline run did not reach the end of the road within {} s",
-                settings.max_time_s
-            );
-        }
-        json!({
-            "vehicle": vehicle.name,
-            "horizon_length_m": horizon.length_m(),
-            "baseline": report,
-        })
+    let hybrid = vehicle.electric_machine().is_some();
+    let comparison = match &cycle {
+        Some(cycle) => Some(compare_cycle(&vehicle, cycle, &settings).with_context(cannot)?),
+        None if args.compare => Some(compare(&vehicle, &horizon, &settings).with_context(cannot)?),
+        None => None,
     };
+    let (document, runs, profile, model) = match comparison {
+        Some(comparison) => {
+            let mut document = serde_json::to_value(&comparison)?;
+            document["vehicle"] = json!(vehicle.name);
+            document["horizon_length_m"] = json!(horizon.length_m());
+            let runs = vec![
+                ("baseline", comparison.baseline_trace),
+                ("rtdas", comparison.rtdas_trace),
+            ];
+            (document, runs, comparison.profile, comparison.model)
+        }
+        None => {
+            let (report, trace) =
+                baseline_run(&vehicle, &horizon, &settings).with_context(cannot)?;
+            let document = json!({
+                "vehicle": vehicle.name,
+                "horizon_length_m": horizon.length_m(),
+                "baseline": report,
+            });
+            let plan = planner(&vehicle, &settings)
+                .context("cannot plan with this vehicle and style")?
+                .plan(&horizon);
+            (
+                document,
+                vec![("baseline", trace)],
+                plan.profile,
+                plan.model.name(),
+            )
+        }
+    };
+    if let Some(path) = &args.trace {
+        simulate_output::write_trace_csv(path, &runs, hybrid)?;
+    }
+    if let Some(path) = &args.plot {
+        let length_m = runs
+            .iter()
+            .filter_map(|(_, trace)| trace.samples.last())
+            .map(|sample| sample.position_m)
+            .fold(0.0, f64::max);
+        simulate_output::draw(path, length_m, &profile, model, &runs, &vehicle)?;
+    }
     let stdout = io::stdout();
     let mut out = stdout.lock();
     match args.format {

@@ -4,15 +4,17 @@
 //! point.
 
 use rtdas_horizon::Horizon;
+use rtdas_planner::profile::ProfilePoint;
 use rtdas_planner::style::DriverStyle;
-use rtdas_planner::{CoastMode, DecelerationModelKind, PlanError, Planner, RegenModel};
-use rtdas_vehicle::Vehicle;
+use rtdas_planner::{CoastMode, DecelerationModelKind, Plan, PlanError, Planner, RegenModel};
+use rtdas_vehicle::{Powertrain, Vehicle};
 use serde::Serialize;
 use thiserror::Error;
 
 use crate::advisor::PlanAdvisor;
 use crate::baseline::{human_trace, HumanDriverSettings};
-use crate::distance_trace::TraceError;
+use crate::charge_balance::{balance, ChargeBalance};
+use crate::distance_trace::{DistanceTrace, TraceError};
 use crate::driver::{Driver, PidDriver, PidGains};
 use crate::road::Road;
 use crate::rtdas_driver::{RtdasDriver, RtdasSettings};
@@ -33,6 +35,9 @@ pub enum ComparisonError {
     /// The simulation could not be set up.
     #[error(transparent)]
     Simulation(#[from] SettingsError),
+    /// The road of a drive cycle could not be built.
+    #[error("road of the cycle: {0}")]
+    Road(rtdas_horizon::HorizonError),
     /// A run did not reach the end of the road in the time allowed.
     #[error("the {run} run did not reach the end of the road within {max_time_s} s (at {position_m:.1} m)")]
     Unfinished {
@@ -52,6 +57,8 @@ pub struct ComparisonSettings {
     pub style: DriverStyle,
     /// Coasting mode of a conventional car.
     pub coast_mode: CoastMode,
+    /// Deceleration model of a hybrid's plan (default [`RegenModel::Exact`]).
+    pub regen_model: RegenModel,
     /// The baseline driver.
     pub human: HumanDriverSettings,
     /// The driver in RTDAS mode (its `coast_mode` is replaced by the one above).
@@ -62,29 +69,38 @@ pub struct ComparisonSettings {
     pub simulation: SimulationSettings,
     /// Time allowed per run, s.
     pub max_time_s: f64,
+    /// Whether a hybrid's runs are charge-balanced (default: balanced; the fuel of each run
+    /// is also corrected for what imbalance is left).
+    pub charge_balance: ChargeBalance,
 }
 
 impl ComparisonSettings {
     /// Defaults for `style`: neutral coasting, the default human driver, an RTDAS driver
     /// whose deceleration limit is the larger of the vehicle's cap and the style's
-    /// comfortable braking plus 0.5 m/s^2 of room to correct towards the profile, the
-    /// seed's trigger (no lead), 0.1 s steps, 3 hours per run.
+    /// comfortable braking plus 0.5 m/s^2 of room to correct towards the profile (on a
+    /// hybrid's regeneration stretches the vehicle's cap itself), the exact regeneration
+    /// model for a hybrid's plan, the
+    /// seed's trigger (no lead), 0.1 s steps, 3 hours per run, a hybrid's runs
+    /// charge-balanced.
     pub fn new(vehicle: &Vehicle, style: DriverStyle) -> Self {
         let rtdas = RtdasSettings {
             max_deceleration_mps2: vehicle
                 .max_deceleration_mps2
                 .max(style.comfortable_braking_mps2)
                 + 0.5,
+            regen_max_deceleration_mps2: vehicle.max_deceleration_mps2,
             ..RtdasSettings::default()
         };
         ComparisonSettings {
             style,
             coast_mode: CoastMode::Neutral,
+            regen_model: RegenModel::Exact,
             human: HumanDriverSettings::default(),
             rtdas,
             advisor_lead_s: 0.0,
             simulation: SimulationSettings::default(),
             max_time_s: 3.0 * 3600.0,
+            charge_balance: ChargeBalance::balanced(),
         }
     }
 }
@@ -120,8 +136,11 @@ pub struct Comparison {
     pub baseline: SimulationReport,
     /// With advice.
     pub rtdas: SimulationReport,
-    /// Fuel saved, percent of the baseline's.
+    /// Fuel saved, percent of the baseline's: of the fuel corrected for the change in state
+    /// of charge (the raw fuel for a conventional car, whose correction is nil).
     pub savings_percent: f64,
+    /// Raw fuel saved, percent, without the state-of-charge correction.
+    pub raw_savings_percent: f64,
     /// Extra trip time with advice, s.
     pub time_loss_s: f64,
     /// Release points given as advice.
@@ -139,22 +158,81 @@ pub struct Comparison {
     /// The RTDAS run, step by step (not serialised).
     #[serde(skip)]
     pub rtdas_trace: Trace,
+    /// The deceleration profile the advice came from (not serialised: `rtdas plan` has
+    /// it; `--plot` draws it).
+    #[serde(skip)]
+    pub profile: Vec<ProfilePoint>,
 }
 
-/// Runs `driver` to the end; returns the report, the trace, the driver and the largest
-/// deceleration over the steps where `advising` says the driver followed advice.
+/// What one run gives: its report, its trace, the driver and the largest deceleration over
+/// the steps where the driver followed advice.
+type Run<D> = (SimulationReport, Trace, D, f64);
+
+/// Runs the driver `make_driver` makes to the end, charge-balanced if the settings say so
+/// and the vehicle is a hybrid; `advising` says when the driver followed advice.
 fn drive<D: Driver>(
     vehicle: &Vehicle,
     horizon: &Horizon,
-    driver: D,
+    make_driver: impl Fn() -> D,
     settings: &ComparisonSettings,
     run: &'static str,
     advising: impl Fn(&D) -> bool,
-) -> Result<(SimulationReport, Trace, D, f64), ComparisonError> {
+) -> Result<Run<D>, ComparisonError> {
+    let once = |simulation: SimulationSettings| {
+        drive_once(
+            vehicle,
+            horizon,
+            make_driver(),
+            simulation,
+            settings,
+            run,
+            &advising,
+        )
+    };
+    match (settings.charge_balance, &vehicle.powertrain) {
+        (
+            ChargeBalance::Balanced {
+                tolerance,
+                max_runs,
+            },
+            Powertrain::ParallelHybrid { battery, .. },
+        ) => {
+            let initial = settings
+                .simulation
+                .initial_state_of_charge
+                .unwrap_or(battery.initial_state_of_charge);
+            let window = (battery.min_state_of_charge, battery.max_state_of_charge);
+            let (result, _, _) = balance(initial, window, tolerance, max_runs, |start| {
+                let result = once(SimulationSettings {
+                    initial_state_of_charge: Some(start),
+                    ..settings.simulation
+                })?;
+                let end = result.0.final_state_of_charge.unwrap_or(start);
+                Ok::<_, ComparisonError>((result, end))
+            })?;
+            Ok(result)
+        }
+        _ => once(settings.simulation),
+    }
+}
+
+/// Runs `driver` to the end once with `simulation_settings`.
+fn drive_once<D: Driver>(
+    vehicle: &Vehicle,
+    horizon: &Horizon,
+    driver: D,
+    simulation_settings: SimulationSettings,
+    settings: &ComparisonSettings,
+    run: &'static str,
+    advising: &impl Fn(&D) -> bool,
+) -> Result<Run<D>, ComparisonError> {
     let mut advised_max_deceleration_mps2 = 0.0_f64;
-    let mut simulation = Simulation::new(vehicle, Road::new(horizon), driver, settings.simulation)?;
+    let mut simulation = Simulation::new(vehicle, Road::new(horizon), driver, simulation_settings)?;
     let mut trace = Trace {
-        samples: vec![TraceSample::start(settings.simulation.initial_speed_mps)],
+        samples: vec![TraceSample {
+            state_of_charge: simulation.state_of_charge(),
+            ..TraceSample::start(settings.simulation.initial_speed_mps)
+        }],
     };
     while !simulation.finished() {
         if simulation.state().time_s >= settings.max_time_s {
@@ -182,26 +260,61 @@ fn drive<D: Driver>(
     ))
 }
 
+/// The baseline driver alone on `horizon`: its report and trace.
+pub fn baseline_run(
+    vehicle: &Vehicle,
+    horizon: &Horizon,
+    settings: &ComparisonSettings,
+) -> Result<(SimulationReport, Trace), ComparisonError> {
+    let trace = human_trace(horizon, &settings.style, &settings.human)?;
+    let driver = || {
+        PidDriver::new(
+            TraceFollower::new(&trace, StopSettings::default()),
+            PidGains::default(),
+        )
+    };
+    let (report, trace, _, _) = drive(vehicle, horizon, driver, settings, "baseline", |_| false)?;
+    Ok((report, trace))
+}
+
 /// Runs the baseline and the RTDAS driver on `horizon` and compares them.
 pub fn compare(
     vehicle: &Vehicle,
     horizon: &Horizon,
     settings: &ComparisonSettings,
 ) -> Result<Comparison, ComparisonError> {
-    let model = DecelerationModelKind::for_vehicle(vehicle, settings.coast_mode, RegenModel::Exact);
-    let planner = Planner::new(vehicle, settings.style.clone(), model)?;
-    let plan = planner.plan(horizon);
+    let plan = planner(vehicle, settings)?.plan(horizon);
     let trace = human_trace(horizon, &settings.style, &settings.human)?;
+    compare_on(vehicle, horizon, &plan, &trace, settings)
+}
+
+/// The planner of `settings` for `vehicle`: its style, the coasting mode of a
+/// conventional car or the regeneration model of a hybrid.
+pub fn planner(vehicle: &Vehicle, settings: &ComparisonSettings) -> Result<Planner, PlanError> {
+    let model =
+        DecelerationModelKind::for_vehicle(vehicle, settings.coast_mode, settings.regen_model);
+    Planner::new(vehicle, settings.style.clone(), model)
+}
+
+/// Compares the baseline driver following `trace` alone and in RTDAS mode with the advice
+/// of `plan`, on `horizon`.
+pub fn compare_on(
+    vehicle: &Vehicle,
+    horizon: &Horizon,
+    plan: &Plan,
+    trace: &DistanceTrace,
+    settings: &ComparisonSettings,
+) -> Result<Comparison, ComparisonError> {
     let baseline_driver = || {
         PidDriver::new(
-            TraceFollower::new(&trace, StopSettings::default()),
+            TraceFollower::new(trace, StopSettings::default()),
             PidGains::default(),
         )
     };
     let (baseline, baseline_trace, _, _) = drive(
         vehicle,
         horizon,
-        baseline_driver(),
+        baseline_driver,
         settings,
         "baseline",
         |_| false,
@@ -210,11 +323,13 @@ pub fn compare(
         coast_mode: settings.coast_mode,
         ..settings.rtdas
     };
-    let driver = RtdasDriver::new(
-        baseline_driver(),
-        PlanAdvisor::new(&plan, settings.advisor_lead_s),
-        rtdas_settings,
-    );
+    let driver = || {
+        RtdasDriver::new(
+            baseline_driver(),
+            PlanAdvisor::new(plan, settings.advisor_lead_s),
+            rtdas_settings,
+        )
+    };
     let (rtdas, rtdas_trace, driver, advised_max_deceleration_mps2) = drive(
         vehicle,
         horizon,
@@ -253,8 +368,9 @@ pub fn compare(
         })
         .collect();
     Ok(Comparison {
-        model: model.name(),
-        savings_percent: (1.0 - rtdas.fuel.fuel_j / baseline.fuel.fuel_j) * 100.0,
+        model: plan.model.name(),
+        savings_percent: (1.0 - rtdas.soc_corrected_fuel_j / baseline.soc_corrected_fuel_j) * 100.0,
+        raw_savings_percent: (1.0 - rtdas.fuel.fuel_j / baseline.fuel.fuel_j) * 100.0,
         time_loss_s: rtdas.time_s - baseline.time_s,
         baseline,
         rtdas,
@@ -264,5 +380,6 @@ pub fn compare(
         events,
         baseline_trace,
         rtdas_trace,
+        profile: plan.profile.clone(),
     })
 }

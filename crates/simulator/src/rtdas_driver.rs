@@ -9,6 +9,15 @@
 //! coasting slows the car more than the plan expects, the driver holds the profile speed
 //! with a little throttle until back on it. Otherwise, and for advice not followed, the
 //! baseline driver drives.
+//!
+//! A hybrid (seed ch. 6, "regenerative coasting"): on release the engine is declutched and
+//! its demand and the friction brakes' are zero; on the profile's regeneration stretches
+//! the controller follows the profile with the regenerative braking demand (the brake
+//! pedal, which the hybrid serves by regeneration first), proportional on the speed error
+//! with the profile's own deceleration as feed-forward, never asking for more than
+//! [`RtdasSettings::regen_max_deceleration_mps2`]; on brake stretches (regeneration cannot
+//! meet the critical speed) it brakes as the conventional car does, the machine taking what
+//! it can of that too.
 
 use rtdas_planner::{CoastMode, ProfileMode};
 
@@ -24,10 +33,14 @@ pub struct RtdasSettings {
     /// Time from the advice to the foot leaving the pedal, s (default 0; the advisor's
     /// lead can take the reaction time instead).
     pub reaction_delay_s: f64,
-    /// Fraction of advices followed, [0, 1] (default 1). Followed advices are spread
-    /// evenly and deterministically: advice `k` (from 0) is followed when
-    /// `floor((k + 1) c) > floor(k c)`.
+    /// Fraction of advices followed, [0, 1] (default 1). Without
+    /// [`RtdasSettings::compliance_seed`] followed advices are spread evenly: advice `k`
+    /// (from 0) is followed when `floor((k + 1) c) > floor(k c)`.
     pub compliance: f64,
+    /// With a seed, advice `k` is followed when a uniform number in [0, 1) drawn from the
+    /// seed and `k` (SplitMix64) is below the compliance: a random but repeatable choice
+    /// (default `None`: evenly spread).
+    pub compliance_seed: Option<u64>,
     /// On coasting stretches the driver brakes only when faster than the profile by more
     /// than this, m/s (default 0.15: about 0.5 km/h).
     pub profile_tolerance_mps: f64,
@@ -37,6 +50,9 @@ pub struct RtdasSettings {
     /// (default 1.5, the seed's cap and the vehicle files' `max_deceleration_mps2`; set it
     /// to the larger of the vehicle's cap and the style's comfortable braking).
     pub max_deceleration_mps2: f64,
+    /// Cap on the net deceleration the controller asks for on regeneration stretches, m/s^2
+    /// (default 1.5: the seed's cap, the vehicle files' `max_deceleration_mps2`).
+    pub regen_max_deceleration_mps2: f64,
     /// When coasting has slowed the car this much below the profile, m/s, the driver
     /// holds the profile speed with a little throttle (in gear) until back on it
     /// (default 0.5 km/h: a driver who keeps the advised speed within 1 km/h).
@@ -49,9 +65,11 @@ impl Default for RtdasSettings {
             coast_mode: CoastMode::Neutral,
             reaction_delay_s: 0.0,
             compliance: 1.0,
+            compliance_seed: None,
             profile_tolerance_mps: 0.15,
             brake_gain_per_s: 1.0,
             max_deceleration_mps2: 1.5,
+            regen_max_deceleration_mps2: 1.5,
             fall_behind_mps: 0.5 / 3.6,
         }
     }
@@ -123,8 +141,22 @@ impl<D: Driver, A: Advisor> RtdasDriver<D, A> {
 
     fn complies(&self, advice_index: usize) -> bool {
         let c = self.settings.compliance.clamp(0.0, 1.0);
-        ((advice_index + 1) as f64 * c).floor() > (advice_index as f64 * c).floor()
+        match self.settings.compliance_seed {
+            None => ((advice_index + 1) as f64 * c).floor() > (advice_index as f64 * c).floor(),
+            Some(seed) => uniform(seed, advice_index as u64) < c,
+        }
     }
+}
+
+/// A uniform number in [0, 1) for `index` under `seed`: SplitMix64 (Steele, Lea and Flood,
+/// "Fast splittable pseudorandom number generators", OOPSLA 2014) of the seed advanced
+/// `index + 1` times, top 53 bits.
+fn uniform(seed: u64, index: u64) -> f64 {
+    let mut z = seed.wrapping_add(0x9E37_79B9_7F4A_7C15_u64.wrapping_mul(index.wrapping_add(1)));
+    z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    z ^= z >> 31;
+    (z >> 11) as f64 / (1_u64 << 53) as f64
 }
 
 impl<D: Driver, A: Advisor> Driver for RtdasDriver<D, A> {
@@ -190,7 +222,8 @@ impl<D: Driver, A: Advisor> Driver for RtdasDriver<D, A> {
                 target_speed_mps: Some(profile_speed_mps),
             };
         }
-        let neutral = self.settings.coast_mode == CoastMode::Neutral;
+        // A hybrid never coasts in neutral: its machine regenerates through the gearbox.
+        let neutral = self.settings.coast_mode == CoastMode::Neutral && !view.regenerates;
         let (released_force_n, mass_kg) = if neutral {
             (0.0, view.neutral_mass_kg)
         } else {
@@ -201,16 +234,30 @@ impl<D: Driver, A: Advisor> Driver for RtdasDriver<D, A> {
         // On a brake stretch, at least the constant deceleration that meets the critical
         // speed at the critical point (the profile's own end), so that the controller's lag
         // never carries the car over it too fast.
+        // On a regeneration stretch the same holds where even the regeneration cap cannot
+        // meet the critical speed any more (the car entered the stretch a little fast):
+        // the friction brakes add what the cap leaves, up to the braking limit.
         let remaining_m = critical_offset_m - view.position_m;
-        if mode == ProfileMode::Brake && remaining_m > 0.0 {
-            let needed_mps2 = (critical_speed_mps * critical_speed_mps
-                - view.speed_mps * view.speed_mps)
-                / (2.0 * remaining_m);
+        let needed_mps2 = if remaining_m > 0.0 {
+            (critical_speed_mps * critical_speed_mps - view.speed_mps * view.speed_mps)
+                / (2.0 * remaining_m)
+        } else {
+            f64::INFINITY
+        };
+        let regen_short =
+            mode == ProfileMode::Regen && needed_mps2 < -self.settings.regen_max_deceleration_mps2;
+        if mode == ProfileMode::Brake || regen_short {
             acceleration_mps2 = acceleration_mps2.min(needed_mps2);
         }
-        let acceleration_mps2 = acceleration_mps2.max(-self.settings.max_deceleration_mps2);
+        let cap_mps2 = if mode == ProfileMode::Regen && !regen_short {
+            self.settings.regen_max_deceleration_mps2
+        } else {
+            self.settings.max_deceleration_mps2
+        };
+        let acceleration_mps2 = acceleration_mps2.max(-cap_mps2);
         let wanted_n = mass_kg * acceleration_mps2 + view.road_load_n;
-        let brakes = mode == ProfileMode::Brake || -error_mps > self.settings.profile_tolerance_mps;
+        let brakes = matches!(mode, ProfileMode::Brake | ProfileMode::Regen)
+            || -error_mps > self.settings.profile_tolerance_mps;
         let brake = if brakes {
             ((released_force_n - wanted_n) / view.max_brake_force_n).clamp(0.0, 1.0)
         } else {
