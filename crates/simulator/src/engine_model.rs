@@ -54,16 +54,9 @@ impl EngineModel {
     /// The engine of `vehicle`, with full-load torque flat up to `knee_fraction` of the
     /// maximum speed.
     pub fn new(vehicle: &Vehicle, knee_fraction: f64) -> Self {
-        EngineModel::with_auxiliary_power(vehicle, knee_fraction, vehicle.auxiliary_power_w)
-    }
-
-    /// The engine of `vehicle` driving `auxiliary_power_w` of auxiliaries (0 for a hybrid,
-    /// whose auxiliaries draw on the traction battery).
-    pub fn with_auxiliary_power(
-        vehicle: &Vehicle,
-        knee_fraction: f64,
-        auxiliary_power_w: f64,
-    ) -> Self {
+        // All the auxiliaries in a conventional car, none in a hybrid (its traction battery
+        // feeds them).
+        let auxiliary_power_w = vehicle.engine_auxiliary_power_w();
         let engine = &vehicle.engine;
         let curve = &engine.drag_torque_nm;
         let drag_torque_nm = Curve::new(

@@ -100,7 +100,7 @@ impl HybridPowertrain {
         management: EnergyManagement,
         time_step_s: f64,
     ) -> Self {
-        let engine = EngineModel::with_auxiliary_power(vehicle, knee_fraction, 0.0);
+        let engine = EngineModel::new(vehicle, knee_fraction);
         let gearbox = Gearbox::new(vehicle);
         let drive = ElectricDrive::new(machine);
         let battery = BatteryState::new(battery);

@@ -85,6 +85,16 @@ impl Vehicle {
         self.body.mass_kg + self.body.wheel_inertia_mass_kg()
     }
 
+    /// The auxiliary load the engine drives, W: all of it in a conventional car (the
+    /// alternator turns with the engine), none in a hybrid (its traction battery feeds the
+    /// auxiliaries through a DC/DC converter).
+    pub fn engine_auxiliary_power_w(&self) -> f64 {
+        match self.powertrain {
+            Powertrain::Conventional => self.auxiliary_power_w,
+            Powertrain::ParallelHybrid { .. } => 0.0,
+        }
+    }
+
     /// The electric machine, if this is a hybrid.
     pub fn electric_machine(&self) -> Option<&ElectricMachine> {
         match &self.powertrain {
@@ -104,8 +114,8 @@ impl Vehicle {
 
     /// Engine braking when coasting in gear with fuel cut off at `speed_mps`: the engine's
     /// motoring torque at the coasting gear's engine speed plus the auxiliary load it still
-    /// drives (`P_aux / omega`: the alternator turns with the engine whether it burns fuel
-    /// or not), through the gear, with the transmission losses added (the wheels drive the
+    /// drives ([`Vehicle::engine_auxiliary_power_w`] / omega: the alternator turns with the
+    /// engine whether it burns fuel or not), through the gear, with the transmission losses added (the wheels drive the
     /// engine). `None` below the speed at which first gear reaches the downshift speed: the
     /// clutch opens there.
     pub fn engine_braking(&self, speed_mps: f64) -> Option<EngineBraking> {
@@ -115,7 +125,7 @@ impl Vehicle {
             .transmission
             .input_speed_rpm(gear.index, speed_mps, radius_m);
         let torque_nm = self.engine.drag_torque_at_nm(engine_speed_rpm)
-            + self.auxiliary_power_w / rpm_to_rad_per_s(engine_speed_rpm);
+            + self.engine_auxiliary_power_w() / rpm_to_rad_per_s(engine_speed_rpm);
         let force_n = torque_nm * gear.total_ratio / (radius_m * self.transmission.efficiency);
         let effective_mass_kg = self.effective_mass_kg()
             + self

@@ -52,7 +52,7 @@ impl InGearCoasting {
                     quadratic_n_s2_per_m2: vehicle.air_drag_constant(),
                     // The auxiliary load on the engine, P_aux / omega at the engine, is
                     // P_aux / (V eta) at the wheels whatever the gear.
-                    power_w: vehicle.auxiliary_power_w / transmission.efficiency,
+                    power_w: vehicle.engine_auxiliary_power_w() / transmission.efficiency,
                     linear_n_s_per_m: torque_per_rpm * rpm_per_mps * wheel_force_per_nm,
                     mode: ProfileMode::Coast,
                 }
