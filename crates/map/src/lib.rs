@@ -12,6 +12,7 @@ pub mod named_routes;
 pub mod osm;
 pub mod route;
 pub mod route_horizon;
+pub mod route_list;
 pub mod routing;
 
 /// The attribution every output derived from OpenStreetMap data must carry (ODbL 1.0).

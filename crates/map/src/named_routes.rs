@@ -59,7 +59,8 @@ struct RouteRecord {
     via: Vec<[f64; 2]>,
 }
 
-fn position(path: String, value: [f64; 2]) -> Result<(f64, f64), RoutesFileError> {
+/// A position `[latitude, longitude]` in degrees at key `path`, checked to be on the globe.
+pub(crate) fn position(path: String, value: [f64; 2]) -> Result<(f64, f64), RoutesFileError> {
     let [lat, lon] = value;
     if lat.is_finite() && lon.is_finite() && lat.abs() <= 90.0 && lon.abs() <= 180.0 {
         Ok((lat, lon))
