@@ -7,6 +7,7 @@ use rtdas_planner::{CoastMode, RegenModel};
 
 use crate::adasis_command::AdasisCommand;
 use crate::advise_command::AdviseArgs;
+use crate::batch_command::BatchArgs;
 use crate::cycle_command::CycleArgs;
 use crate::dashboard_command::DashboardArgs;
 use crate::horizon_source::MapArgs;
@@ -62,6 +63,11 @@ pub enum Command {
     ///
     /// Example: rtdas dashboard --route andorra-la-vella--sant-julia-de-loria --speedup 4
     Dashboard(DashboardArgs),
+    /// Every route of a route list with every vehicle of a folder, with and without the
+    /// advice, in parallel: one summary (CSV, JSON or a table) with a row per pair.
+    ///
+    /// Example: rtdas batch --routes data/batch/andorra.toml --vehicles vehicles --out out/batch.csv
+    Batch(BatchArgs),
 }
 
 /// Output formats of `plan`.

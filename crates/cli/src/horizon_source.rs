@@ -8,8 +8,8 @@ use anyhow::{bail, Context, Result};
 use clap::Args;
 use rtdas_horizon::Horizon;
 use rtdas_map::dem::{ElevationModel, SrtmTile};
-use rtdas_map::named_routes::parse_routes;
-use rtdas_map::osm::import_pbf;
+use rtdas_map::named_routes::{parse_routes, NamedRoute};
+use rtdas_map::osm::{import_pbf, RoadNetwork};
 use rtdas_map::route_horizon::{build_route_horizon, RouteHorizon, RouteHorizonConfig};
 use rtdas_map::routing::{LatLon, Router};
 
@@ -94,11 +94,7 @@ impl MapArgs {
     pub fn build(&self) -> Result<RoutedHorizon> {
         let (label, from, to, vias) = match &self.route {
             Some(name) => {
-                let text = fs::read_to_string(&self.routes).with_context(|| {
-                    format!("cannot read routes file {}", self.routes.display())
-                })?;
-                let routes = parse_routes(&text)
-                    .with_context(|| format!("invalid routes file {}", self.routes.display()))?;
+                let routes = load_named_routes(&self.routes)?;
                 let Some(named) = routes.iter().find(|route| &route.name == name) else {
                     let names: Vec<&str> = routes.iter().map(|route| route.name.as_str()).collect();
                     bail!(
@@ -125,28 +121,84 @@ impl MapArgs {
                 }
             },
         };
-        let osm_path = self
-            .osm
-            .clone()
-            .unwrap_or_else(|| PathBuf::from(BUNDLED_OSM));
-        let dem_paths = if self.dem.is_empty() {
-            vec![PathBuf::from(BUNDLED_DEM)]
-        } else {
-            self.dem.clone()
-        };
-        let bytes = fs::read(&osm_path)
-            .with_context(|| format!("cannot read OpenStreetMap file {}", osm_path.display()))?;
+        let map = LoadedMap::load(MapFiles::or_bundled(self.osm.clone(), self.dem.clone()))?;
+        map.route(&Router::new(&map.network), label, from, to, &vias)
+    }
+}
+
+/// Reads and validates a routes file (named routes).
+pub fn load_named_routes(path: &Path) -> Result<Vec<NamedRoute>> {
+    let text = fs::read_to_string(path)
+        .with_context(|| format!("cannot read routes file {}", path.display()))?;
+    parse_routes(&text).with_context(|| format!("invalid routes file {}", path.display()))
+}
+
+/// The files a route is built from: an OpenStreetMap extract and SRTM tiles.
+#[derive(Debug, Clone)]
+pub struct MapFiles {
+    /// The OpenStreetMap extract (PBF).
+    pub osm: PathBuf,
+    /// The SRTM tiles.
+    pub dem: Vec<PathBuf>,
+}
+
+impl MapFiles {
+    /// These files, or the bundled extract and tile where none is given.
+    pub fn or_bundled(osm: Option<PathBuf>, dem: Vec<PathBuf>) -> Self {
+        MapFiles {
+            osm: osm.unwrap_or_else(|| PathBuf::from(BUNDLED_OSM)),
+            dem: if dem.is_empty() {
+                vec![PathBuf::from(BUNDLED_DEM)]
+            } else {
+                dem
+            },
+        }
+    }
+}
+
+/// A road network and elevation model read from their files, to route over.
+pub struct LoadedMap {
+    /// Where they came from.
+    pub files: MapFiles,
+    /// The imported road network.
+    pub network: RoadNetwork,
+    /// The elevation model of the tiles.
+    pub elevation: ElevationModel,
+}
+
+impl LoadedMap {
+    /// Reads and imports the extract, then reads the tiles.
+    pub fn load(files: MapFiles) -> Result<Self> {
+        let bytes = fs::read(&files.osm)
+            .with_context(|| format!("cannot read OpenStreetMap file {}", files.osm.display()))?;
         let network =
-            import_pbf(&bytes).with_context(|| format!("cannot import {}", osm_path.display()))?;
-        let elevation = load_dem(&dem_paths)?;
-        let route = Router::new(&network)
-            .route(from, to, &vias)
-            .with_context(|| format!("no route in {} for {label}", osm_path.display()))?;
-        let built = build_route_horizon(&route, &elevation, &RouteHorizonConfig::default())
+            import_pbf(&bytes).with_context(|| format!("cannot import {}", files.osm.display()))?;
+        let elevation = load_dem(&files.dem)?;
+        Ok(LoadedMap {
+            files,
+            network,
+            elevation,
+        })
+    }
+
+    /// The route from `from` to `to` through `vias` with `router` (made over this map's
+    /// network) and its horizon; `label` says what was asked for.
+    pub fn route(
+        &self,
+        router: &Router,
+        label: String,
+        from: LatLon,
+        to: LatLon,
+        vias: &[LatLon],
+    ) -> Result<RoutedHorizon> {
+        let route = router
+            .route(from, to, vias)
+            .with_context(|| format!("no route in {} for {label}", self.files.osm.display()))?;
+        let built = build_route_horizon(&route, &self.elevation, &RouteHorizonConfig::default())
             .with_context(|| {
                 format!(
                     "cannot build the horizon of {label} (elevation from {})",
-                    list(&dem_paths)
+                    list(&self.files.dem)
                 )
             })?;
         let references = route.references().into_iter().map(str::to_owned).collect();

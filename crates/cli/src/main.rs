@@ -3,6 +3,9 @@
 mod adasis_command;
 mod adasis_encode;
 mod advise_command;
+mod batch_command;
+mod batch_inputs;
+mod batch_summary;
 mod cli;
 mod cycle_command;
 mod dashboard_command;
@@ -36,6 +39,7 @@ fn main() -> ExitCode {
         Command::Adasis(AdasisCommand::Encode(args)) => adasis_encode::run(&args),
         Command::Advise(args) => advise_command::run(&args),
         Command::Dashboard(args) => dashboard_command::run(&args),
+        Command::Batch(args) => batch_command::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
