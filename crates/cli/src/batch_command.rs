@@ -18,12 +18,12 @@ use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::{IntoParallelIterator, ParallelIterator};
 use rtdas_planner::style::DriverStyle;
 use rtdas_planner::{CoastMode, DecelerationModelKind, Planner, RegenModel};
-use rtdas_simulator::{compare, ComparisonSettings};
+use rtdas_simulator::compare;
 
 use crate::batch_inputs::{read_route_list, read_vehicles, BatchRoute, BatchVehicle};
 use crate::batch_summary::{Summary, SummaryRow, SummarySettings};
-use crate::cli::CoastModeArg;
 use crate::load;
+use crate::simulate_command::CompareOptions;
 
 /// Output formats of `batch` on standard output.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -87,25 +87,18 @@ pub struct BatchArgs {
     /// Summary format on standard output.
     #[arg(long, value_enum, default_value = "table")]
     pub format: BatchFormat,
-    /// Driver style: eco, normal, sporty, or a style TOML file.
-    #[arg(long, value_name = "STYLE", default_value = "normal")]
-    pub style: String,
-    /// How conventional cars coast when released.
-    #[arg(long, value_enum, default_value = "neutral")]
-    pub coast_mode: CoastModeArg,
-    /// Simulation time step, s.
-    #[arg(long, value_name = "S", default_value_t = 0.1)]
-    pub time_step_s: f64,
+    /// Style, coasting and time step of every pair.
+    #[command(flatten)]
+    pub options: CompareOptions,
     /// Evaluate only part I of N of the route list (consecutive routes), e.g. 1/4.
     #[arg(long, value_name = "I/N")]
     pub shard: Option<Shard>,
 }
 
 /// The settings every pair is evaluated with.
-struct PairSettings {
+struct PairSettings<'a> {
+    options: &'a CompareOptions,
     style: DriverStyle,
-    coast_mode: CoastMode,
-    time_step_s: f64,
 }
 
 /// Runs `rtdas batch`; an error (after the summary is written) if any pair failed.
@@ -124,9 +117,8 @@ pub fn run(args: &BatchArgs) -> Result<()> {
         ),
     };
     let settings = PairSettings {
-        style: load::style(&args.style)?,
-        coast_mode: args.coast_mode.into(),
-        time_step_s: args.time_step_s,
+        options: &args.options,
+        style: load::style(&args.options.style)?,
     };
     let route_list = read_route_list(&args.routes)?;
     let vehicles = read_vehicles(&args.vehicles)?;
@@ -149,12 +141,12 @@ pub fn run(args: &BatchArgs) -> Result<()> {
     })?;
     let summary = Summary {
         settings: SummarySettings {
-            style: args.style.clone(),
-            coast_mode: match settings.coast_mode {
+            style: args.options.style.clone(),
+            coast_mode: match CoastMode::from(args.options.coast_mode) {
                 CoastMode::Neutral => "neutral",
                 CoastMode::InGear => "in_gear",
             },
-            time_step_s: args.time_step_s,
+            time_step_s: args.options.time_step_s,
             shard: args
                 .shard
                 .map(|shard| format!("{}/{}", shard.index, shard.count)),
@@ -198,7 +190,7 @@ fn write_summary(summary: &Summary, format: BatchFormat, out: &mut impl Write) -
 fn evaluate_all(
     routes: &[BatchRoute],
     vehicles: &[BatchVehicle],
-    settings: &PairSettings,
+    settings: &PairSettings<'_>,
 ) -> Vec<SummaryRow> {
     let pairs = routes.len() * vehicles.len();
     let target = if io::stderr().is_terminal() {
@@ -230,7 +222,7 @@ fn evaluate_all(
 }
 
 /// One pair: the plan's critical and release points, then both drives.
-fn evaluate(route: &BatchRoute, vehicle: &BatchVehicle, settings: &PairSettings) -> SummaryRow {
+fn evaluate(route: &BatchRoute, vehicle: &BatchVehicle, settings: &PairSettings<'_>) -> SummaryRow {
     let mut row = SummaryRow::new(&route.name, &vehicle.file_name);
     if let Err(error) = fill(&mut row, route, vehicle, settings) {
         row.error = Some(error);
@@ -242,22 +234,24 @@ fn fill(
     row: &mut SummaryRow,
     route: &BatchRoute,
     vehicle: &BatchVehicle,
-    settings: &PairSettings,
+    settings: &PairSettings<'_>,
 ) -> Result<(), String> {
     let horizon = route.horizon.as_ref().map_err(Clone::clone)?;
     let vehicle = vehicle.vehicle.as_ref().map_err(Clone::clone)?;
     row.vehicle_name = Some(vehicle.name.clone());
     // `compare` plans with the exact regenerative model for a hybrid; so does this.
-    let model = DecelerationModelKind::for_vehicle(vehicle, settings.coast_mode, RegenModel::Exact);
+    let comparison_settings = settings.options.settings(vehicle, settings.style.clone());
+    let model = DecelerationModelKind::for_vehicle(
+        vehicle,
+        comparison_settings.coast_mode,
+        RegenModel::Exact,
+    );
     row.model = Some(model.name());
     let planner = Planner::new(vehicle, settings.style.clone(), model)
         .map_err(|error| format!("cannot plan with {}: {error}", vehicle.name))?;
     let plan = planner.plan(horizon);
     row.critical_points = Some(plan.critical_points.len());
     row.release_points = Some(plan.release_points.len());
-    let mut comparison_settings = ComparisonSettings::new(vehicle, settings.style.clone());
-    comparison_settings.coast_mode = settings.coast_mode;
-    comparison_settings.simulation.time_step_s = settings.time_step_s;
     let comparison = compare(vehicle, horizon, &comparison_settings)
         .map_err(|error| format!("cannot simulate: {error}"))?;
     row.fill(&comparison);

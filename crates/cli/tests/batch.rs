@@ -6,21 +6,12 @@
 
 use std::fs;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 use serde_json::Value;
 
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
+mod support;
 
-fn rtdas(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rtdas"))
-        .args(args)
-        .current_dir(repo())
-        .output()
-        .expect("run rtdas")
-}
+use support::{repo, rtdas};
 
 fn succeed(args: &[&str]) -> Vec<u8> {
     let output = rtdas(args);

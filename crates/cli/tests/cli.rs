@@ -1,20 +1,9 @@
 //! The `rtdas` binary end to end: outputs on the test-data corpus (snapshots) and the
 //! errors a person sees for bad input.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod support;
 
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn rtdas(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rtdas"))
-        .args(args)
-        .current_dir(repo())
-        .output()
-        .expect("run rtdas")
-}
+use support::{repo, rtdas};
 
 fn stdout_of(args: &[&str]) -> String {
     let output = rtdas(args);

@@ -1,20 +1,9 @@
 //! `rtdas cycle` end to end: FASTSim parity of the 2012 Ford Fusion on UDDS and HWFET
 //! through the binary, the rtdas simulation's output, and the errors a person sees.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod support;
 
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn rtdas(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rtdas"))
-        .args(args)
-        .current_dir(repo())
-        .output()
-        .expect("run rtdas")
-}
+use support::rtdas;
 
 fn json_of(args: &[&str]) -> serde_json::Value {
     let output = rtdas(args);

@@ -3,20 +3,9 @@
 //! its critical speed within 1 km/h, decelerations within the configured limit while
 //! advised, less fuel and the time lost stated.
 
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+mod support;
 
-fn repo() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn rtdas(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_rtdas"))
-        .args(args)
-        .current_dir(repo())
-        .output()
-        .expect("run rtdas")
-}
+use support::rtdas;
 
 fn json_of(args: &[&str]) -> serde_json::Value {
     let output = rtdas(args);

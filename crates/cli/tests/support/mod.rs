@@ -1,0 +1,19 @@
+//! What the binary's integration tests share: the repository root and running `rtdas` in
+//! it.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+/// The repository root (the tests' working directory).
+pub fn repo() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+/// Runs `rtdas` with `args` in the repository root.
+pub fn rtdas(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_rtdas"))
+        .args(args)
+        .current_dir(repo())
+        .output()
+        .expect("run rtdas")
+}
