@@ -151,7 +151,7 @@ pub fn run(args: &BatchArgs) -> Result<()> {
                 .shard
                 .map(|shard| format!("{}/{}", shard.index, shard.count)),
         },
-        uses_map: route_list.uses_map(),
+        uses_map: route_list.uses_map(&selected),
         rows,
     };
     if let (Some(path), Some(format)) = (&args.out, out_format) {

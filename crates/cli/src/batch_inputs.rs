@@ -60,20 +60,19 @@ pub struct BatchRoute {
 }
 
 impl RouteListFile {
-    /// Whether any route is built from OpenStreetMap data (the output then carries its
-    /// attribution).
-    pub fn uses_map(&self) -> bool {
-        self.list.needs_map()
+    /// Whether any of `routes` (indices into [`RouteListFile::routes`]) is built from
+    /// OpenStreetMap data (the output then carries its attribution).
+    pub fn uses_map(&self, routes: &[usize]) -> bool {
+        routes
+            .iter()
+            .any(|&index| matches!(self.routes[index].input, RouteInput::Positions(_)))
     }
 
     /// Builds the horizons of `routes` (indices into [`RouteListFile::routes`]) in
     /// parallel on the current rayon pool: the map is imported once (an error if it cannot
     /// be) and each route routed once.
     pub fn build(&self, routes: &[usize]) -> Result<Vec<BatchRoute>> {
-        let map = if routes
-            .iter()
-            .any(|&index| matches!(self.routes[index].input, RouteInput::Positions(_)))
-        {
+        let map = if self.uses_map(routes) {
             let in_folder = |path: &PathBuf| self.folder.join(path);
             Some(LoadedMap::load(MapFiles::or_bundled(
                 self.list.osm.as_ref().map(in_folder),
@@ -102,7 +101,9 @@ impl RouteListFile {
                         .map(|routed| routed.built.horizon)
                     }
                     (RouteInput::Horizon(file), _, _) => load::horizon(&self.folder.join(file)),
-                    (RouteInput::Positions(_), _, _) => Err(anyhow::anyhow!("no map loaded")),
+                    (RouteInput::Positions(_), _, _) => Err(anyhow::anyhow!(
+                        "internal error: no map loaded for a routed entry"
+                    )),
                 };
                 BatchRoute {
                     name: route.name.clone(),

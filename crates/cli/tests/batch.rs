@@ -87,7 +87,7 @@ fn rows_equal_simulate_and_plan_and_do_not_depend_on_jobs() {
     let mut outputs = Vec::new();
     for jobs in ["1", "2"] {
         let csv = folder.join(format!("jobs-{jobs}.csv"));
-        let json = succeed(&[
+        let output = rtdas(&[
             "batch",
             "--routes",
             "test-data/batch/two-routes.toml",
@@ -100,7 +100,15 @@ fn rows_equal_simulate_and_plan_and_do_not_depend_on_jobs() {
             "--format",
             "json",
         ]);
-        outputs.push((fs::read(&csv).expect("CSV written"), json));
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(output.status.success(), "{stderr}");
+        // No progress bar when standard error is not a terminal: only the map's notice.
+        assert!(
+            stderr.starts_with("Map data © OpenStreetMap contributors")
+                && stderr.lines().count() == 1,
+            "{stderr}"
+        );
+        outputs.push((fs::read(&csv).expect("CSV written"), output.stdout));
     }
     assert!(outputs[0] == outputs[1], "--jobs 1 and --jobs 2 differ");
     let (csv, json) = &outputs[0];

@@ -315,13 +315,6 @@ impl RouteList {
             .any(|route| matches!(route.source, RouteSource::Named(_)))
     }
 
-    /// Whether any entry is routed over the map (named or by positions).
-    pub fn needs_map(&self) -> bool {
-        self.routes
-            .iter()
-            .any(|route| !matches!(route.source, RouteSource::Horizon(_)))
-    }
-
     /// The routes with their named routes looked up in `named` (from the file
     /// `named_file`, named in the error of a name it lacks).
     pub fn resolve(

@@ -71,7 +71,7 @@ fn a_valid_list_of_every_kind() {
             via_deg: vec![(42.55, 1.50)],
         })
     );
-    assert!(list.needs_map() && list.needs_named_routes());
+    assert!(list.needs_named_routes());
     let resolved = list
         .resolve(&parse_routes(NAMED).expect("named"), "routes.toml")
         .expect("resolves");
@@ -92,7 +92,7 @@ fn a_valid_list_of_every_kind() {
         "format = \"rtdas-route-list\"\nversion = 1\n[[route]]\nhorizon = \"a.json\"\n",
     )
     .expect("valid");
-    assert!(!horizons_only.needs_map() && !horizons_only.needs_named_routes());
+    assert!(!horizons_only.needs_named_routes());
 }
 
 /// `(replace this, with this, the route named, the message contains)` on [`VALID`].
