@@ -17,7 +17,7 @@ use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use rayon::prelude::{IntoParallelIterator, ParallelIterator};
 use rtdas_planner::style::DriverStyle;
-use rtdas_planner::{CoastMode, DecelerationModelKind, Planner, RegenModel};
+use rtdas_planner::{DecelerationModelKind, Planner, RegenModel};
 use rtdas_simulator::compare;
 
 use crate::batch_inputs::{read_route_list, read_vehicles, BatchRoute, BatchVehicle};
@@ -142,10 +142,7 @@ pub fn run(args: &BatchArgs) -> Result<()> {
     let summary = Summary {
         settings: SummarySettings {
             style: args.options.style.clone(),
-            coast_mode: match CoastMode::from(args.options.coast_mode) {
-                CoastMode::Neutral => "neutral",
-                CoastMode::InGear => "in_gear",
-            },
+            coast_mode: args.options.coast_mode.into(),
             time_step_s: args.options.time_step_s,
             shard: args
                 .shard

@@ -6,6 +6,7 @@
 use std::io::Write;
 
 use anyhow::Result;
+use rtdas_planner::CoastMode;
 use rtdas_simulator::Comparison;
 use serde::Serialize;
 use serde_json::{json, Value};
@@ -108,8 +109,8 @@ impl SummaryRow {
 pub struct SummarySettings {
     /// Driver style, as given (a built-in name or a file).
     pub style: String,
-    /// Coasting mode of conventional cars.
-    pub coast_mode: &'static str,
+    /// Coasting mode of conventional cars (`neutral`, `in-gear`).
+    pub coast_mode: CoastMode,
     /// Simulation time step, s.
     pub time_step_s: f64,
     /// The shard evaluated, `i/n`, if the route list was sharded.
@@ -247,6 +248,8 @@ fn csv_field(text: &str) -> String {
 
 #[cfg(test)]
 mod tests {
+    use rtdas_planner::CoastMode;
+
     use super::{csv_field, Summary, SummaryRow, SummarySettings};
 
     #[test]
@@ -270,7 +273,7 @@ mod tests {
         let summary = Summary {
             settings: SummarySettings {
                 style: "normal".to_owned(),
-                coast_mode: "neutral",
+                coast_mode: CoastMode::Neutral,
                 time_step_s: 0.1,
                 shard: None,
             },
