@@ -197,7 +197,7 @@ fn evaluate_all(
     };
     let progress = ProgressBar::with_draw_target(Some(pairs as u64), target);
     if let Ok(style) =
-        ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} pairs {msg}")
+        ProgressStyle::with_template("{elapsed_precise} [{bar:30}] {pos}/{len} pairs {wide_msg}")
     {
         progress.set_style(style.progress_chars("=> "));
     }
