@@ -148,19 +148,24 @@ struct EntryRecord {
 }
 
 impl EntryRecord {
-    /// The name the entry goes by: `name`, else `named`, else the horizon file's stem.
+    /// The name the entry goes by (see [`label`]).
     fn label(&self) -> Option<String> {
-        self.name
-            .clone()
-            .or_else(|| self.named.clone())
-            .or_else(|| self.horizon.as_deref().and_then(file_stem))
+        label(
+            self.name.as_deref(),
+            self.named.as_deref(),
+            self.horizon.as_deref(),
+        )
     }
 }
 
-fn file_stem(path: &Path) -> Option<String> {
-    path.file_stem()
-        .and_then(|stem| stem.to_str())
-        .map(str::to_owned)
+/// The name an entry goes by: `name`, else `named`, else the horizon file's stem.
+fn label(name: Option<&str>, named: Option<&str>, horizon: Option<&Path>) -> Option<String> {
+    name.or(named).map(str::to_owned).or_else(|| {
+        horizon
+            .and_then(Path::file_stem)
+            .and_then(|stem| stem.to_str())
+            .map(str::to_owned)
+    })
 }
 
 fn shape(path: String, message: &str) -> FileError {
@@ -175,10 +180,12 @@ fn shape(path: String, message: &str) -> FileError {
 fn loose_label(text: &str, index: usize) -> Option<String> {
     let table: toml::Table = text.parse().ok()?;
     let entry = table.get("route")?.as_array()?.get(index)?.as_table()?;
-    ["name", "named"]
-        .iter()
-        .find_map(|key| entry.get(*key)?.as_str().map(str::to_owned))
-        .or_else(|| file_stem(Path::new(entry.get("horizon")?.as_str()?)))
+    let text_of = |key: &str| entry.get(key).and_then(toml::Value::as_str);
+    label(
+        text_of("name"),
+        text_of("named"),
+        text_of("horizon").map(Path::new),
+    )
 }
 
 /// Parses and validates a route list's text.

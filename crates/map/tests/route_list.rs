@@ -170,6 +170,12 @@ const REJECTIONS: &[(&str, &str, Option<&str>, &str)] = &[
         "route[2]: give exactly one source",
     ),
     (
+        "horizon = \"horizons/mountain-road.json\"",
+        "horizon = \"horizons/mountain-road.json\"\nlength_m = 3",
+        Some("mountain-road"),
+        "route[2].length_m: unknown field `length_m`",
+    ),
+    (
         "named = \"up\"",
         "named = \"up\"\nvia = [[42.55, 1.6]]",
         Some("up"),
