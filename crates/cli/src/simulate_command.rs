@@ -10,9 +10,11 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
+use rtdas_planner::style::DriverStyle;
 use rtdas_simulator::{
     baseline_run, compare, compare_cycle, planner, ChargeBalance, ComparisonSettings,
 };
+use rtdas_vehicle::Vehicle;
 use serde_json::{json, Value};
 
 use crate::cli::{CoastModeArg, RegenModelArg};
@@ -47,15 +49,9 @@ pub struct SimulateArgs {
     /// Vehicle file (TOML): a conventional car or a parallel hybrid.
     #[arg(long, value_name = "FILE")]
     pub vehicle: PathBuf,
-    /// Driver style: eco, normal, sporty, or a style TOML file.
-    #[arg(long, value_name = "STYLE", default_value = "normal")]
-    pub style: String,
-    /// How a conventional car coasts when released.
-    #[arg(long, value_enum, default_value = "neutral")]
-    pub coast_mode: CoastModeArg,
-    /// A hybrid's deceleration model for the plan.
-    #[arg(long, value_enum, default_value = "exact")]
-    pub regen_model: RegenModelArg,
+    /// Style, coasting, regeneration model, time step, charge balance.
+    #[command(flatten)]
+    pub options: CompareOptions,
     /// The driver's reaction time to an advice, s (the foot leaves the pedal this long after
     /// the advice).
     #[arg(long, value_name = "S", default_value_t = 0.0)]
@@ -66,11 +62,6 @@ pub struct SimulateArgs {
     /// Seed of the choice of advices followed (without it they are spread evenly).
     #[arg(long, value_name = "N")]
     pub compliance_seed: Option<u64>,
-    /// A hybrid's runs start at the vehicle file's state of charge (and the fuel is compared
-    /// after the state-of-charge correction) instead of where they end (charge-balanced,
-    /// found by trial runs).
-    #[arg(long)]
-    pub no_charge_balance: bool,
     /// Write every step of each run as CSV.
     #[arg(long, value_name = "FILE")]
     pub trace: Option<PathBuf>,
@@ -78,15 +69,49 @@ pub struct SimulateArgs {
     /// (SVG).
     #[arg(long, value_name = "FILE")]
     pub plot: Option<PathBuf>,
-    /// Simulation time step, s.
-    #[arg(long, value_name = "S", default_value_t = 0.1)]
-    pub time_step_s: f64,
     /// Also drive in RTDAS mode and compare.
     #[arg(long)]
     pub compare: bool,
     /// Output format on standard output.
     #[arg(long, value_enum, default_value = "table")]
     pub format: SimulateFormat,
+}
+
+/// The options of a drive with and without advice (`simulate`, `batch`, `demo`).
+#[derive(Debug, Args)]
+pub struct CompareOptions {
+    /// Driver style: eco, normal, sporty, or a style TOML file.
+    #[arg(long, value_name = "STYLE", default_value = "normal")]
+    pub style: String,
+    /// How conventional cars coast when released.
+    #[arg(long, value_enum, default_value = "neutral")]
+    pub coast_mode: CoastModeArg,
+    /// A hybrid's deceleration model for the plan.
+    #[arg(long, value_enum, default_value = "exact")]
+    pub regen_model: RegenModelArg,
+    /// Simulation time step, s.
+    #[arg(long, value_name = "S", default_value_t = 0.1)]
+    pub time_step_s: f64,
+    /// A hybrid's runs start at the vehicle file's state of charge (and the fuel is compared
+    /// after the state-of-charge correction) instead of where they end (charge-balanced,
+    /// found by trial runs).
+    #[arg(long)]
+    pub no_charge_balance: bool,
+}
+
+impl CompareOptions {
+    /// The comparison settings of `vehicle` with `style` (loaded from
+    /// [`CompareOptions::style`]) and these options.
+    pub fn settings(&self, vehicle: &Vehicle, style: DriverStyle) -> ComparisonSettings {
+        let mut settings = ComparisonSettings::new(vehicle, style);
+        settings.coast_mode = self.coast_mode.into();
+        settings.regen_model = self.regen_model.into();
+        settings.simulation.time_step_s = self.time_step_s;
+        if self.no_charge_balance {
+            settings.charge_balance = ChargeBalance::Off;
+        }
+        settings
+    }
 }
 
 /// Runs `rtdas simulate`.
@@ -115,7 +140,6 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
         None => horizon_source::horizon(args.horizon.as_deref(), &args.map)?,
     };
     let vehicle = load::vehicle(&args.vehicle)?;
-    let style = load::style(&args.style)?;
     if !(0.0..=1.0).contains(&args.compliance) {
         anyhow::bail!("--compliance {}: must be in [0, 1]", args.compliance);
     }
@@ -125,16 +149,12 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
             args.reaction_time_s
         );
     }
-    let mut settings = ComparisonSettings::new(&vehicle, style);
-    settings.coast_mode = args.coast_mode.into();
-    settings.regen_model = args.regen_model.into();
-    settings.simulation.time_step_s = args.time_step_s;
+    let mut settings = args
+        .options
+        .settings(&vehicle, load::style(&args.options.style)?);
     settings.rtdas.reaction_delay_s = args.reaction_time_s;
     settings.rtdas.compliance = args.compliance;
     settings.rtdas.compliance_seed = args.compliance_seed;
-    if args.no_charge_balance {
-        settings.charge_balance = ChargeBalance::Off;
-    }
     if let Some(routed) = &routed {
         eprintln!("{}\nMap data {}", routed.label, rtdas_map::OSM_ATTRIBUTION);
     }
