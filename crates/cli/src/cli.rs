@@ -9,6 +9,7 @@ use crate::adasis_command::AdasisCommand;
 use crate::advise_command::AdviseArgs;
 use crate::cycle_command::CycleArgs;
 use crate::dashboard_command::DashboardArgs;
+use crate::demo_command::DemoArgs;
 use crate::horizon_source::MapArgs;
 use crate::simulate_command::SimulateArgs;
 
@@ -28,6 +29,12 @@ pub struct Cli {
 /// The subcommands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
+    /// The whole system on a real road: the bundled Andorra routes planned and driven with
+    /// and without the advice by a conventional car and a hybrid, written as a
+    /// self-contained HTML report (out/demo/report.html), JSON results and GeoJSON.
+    ///
+    /// Example: rtdas demo --route andorra-la-vella--sant-julia-de-loria --vehicle vehicles/ice-compact.toml
+    Demo(DemoArgs),
     /// Plan a horizon: critical points, deceleration profile and release points.
     ///
     /// Example: rtdas plan --horizon test-data/horizons/mountain-road.json --vehicle vehicles/ice-compact.toml

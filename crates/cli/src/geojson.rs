@@ -6,27 +6,19 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 use rtdas_horizon::units::mps_to_kmh;
+use rtdas_map::route_horizon::RouteHorizon;
 use rtdas_map::OSM_ATTRIBUTION;
 use rtdas_planner::critical_points::CriticalPoint;
 use rtdas_planner::release::ReleasePoint;
+use rtdas_report::input::position_at;
 use serde_json::{json, Value};
 
-use crate::horizon_source::RoutedHorizon;
 use crate::load;
 
-/// Position at `offset_m` along the horizon (linear between boundary positions).
-fn position_at(routed: &RoutedHorizon, offset_m: f64) -> [f64; 2] {
-    let boundaries = routed.built.horizon.boundaries_m();
-    let positions = &routed.built.positions_deg;
-    let index = routed.built.horizon.segment_index_at(offset_m);
-    let (start_m, end_m) = (boundaries[index], boundaries[index + 1]);
-    let fraction = ((offset_m - start_m) / (end_m - start_m)).clamp(0.0, 1.0);
-    let (lat0, lon0) = positions[index];
-    let (lat1, lon1) = positions[index + 1];
-    [
-        lon0 + fraction * (lon1 - lon0),
-        lat0 + fraction * (lat1 - lat0),
-    ]
+/// The GeoJSON coordinates (longitude, latitude) at `offset_m` along the route.
+fn coordinates_at(route: &RouteHorizon, offset_m: f64) -> [f64; 2] {
+    let (lat, lon) = position_at(route, offset_m);
+    [lon, lat]
 }
 
 fn rounded(value: f64, decimals: i32) -> f64 {
@@ -36,16 +28,17 @@ fn rounded(value: f64, decimals: i32) -> f64 {
 
 /// The GeoJSON document.
 pub fn document(
-    routed: &RoutedHorizon,
+    label: &str,
+    route: &RouteHorizon,
     critical_points: &[CriticalPoint],
     release_points: &[ReleasePoint],
 ) -> Value {
-    let horizon = &routed.built.horizon;
+    let horizon = &route.horizon;
     let mut features =
         Vec::with_capacity(horizon.segments().len() + critical_points.len() + release_points.len());
     for (index, segment) in horizon.segments().iter().enumerate() {
-        let (lat0, lon0) = routed.built.positions_deg[index];
-        let (lat1, lon1) = routed.built.positions_deg[index + 1];
+        let (lat0, lon0) = route.positions_deg[index];
+        let (lat1, lon1) = route.positions_deg[index + 1];
         features.push(json!({
             "type": "Feature",
             "geometry": {"type": "LineString", "coordinates": [[rounded(lon0, 7), rounded(lat0, 7)], [rounded(lon1, 7), rounded(lat1, 7)]]},
@@ -53,7 +46,7 @@ pub fn document(
                 "feature": "segment",
                 "offset_m": rounded(horizon.boundaries_m()[index], 2),
                 "length_m": rounded(segment.length_m, 2),
-                "elevation_m": rounded(routed.built.elevations_m[index], 1),
+                "elevation_m": rounded(route.elevations_m[index], 1),
                 "slope_percent": rounded(segment.slope_percent, 2),
                 "curvature_per_m": rounded(segment.curvature_per_m, 5),
                 "speed_limit_kmh": segment.speed_limit_mps.map(|v| rounded(mps_to_kmh(v), 1)),
@@ -67,7 +60,7 @@ pub fn document(
     for point in critical_points {
         features.push(json!({
             "type": "Feature",
-            "geometry": {"type": "Point", "coordinates": position_at(routed, point.offset_m)},
+            "geometry": {"type": "Point", "coordinates": coordinates_at(route, point.offset_m)},
             "properties": {"feature": "critical_point", "kind": point.kind, "offset_m": rounded(point.offset_m, 2),
                            "speed_kmh": rounded(mps_to_kmh(point.speed_mps), 1), "reason": point.reason}
         }));
@@ -75,7 +68,7 @@ pub fn document(
     for point in release_points {
         features.push(json!({
             "type": "Feature",
-            "geometry": {"type": "Point", "coordinates": position_at(routed, point.offset_m)},
+            "geometry": {"type": "Point", "coordinates": coordinates_at(route, point.offset_m)},
             "properties": {"feature": "release_point", "offset_m": rounded(point.offset_m, 2),
                            "speed_kmh": rounded(mps_to_kmh(point.speed_mps), 1), "mode": point.mode,
                            "critical_kind": point.critical_kind, "critical_offset_m": rounded(point.critical_offset_m, 2),
@@ -85,7 +78,7 @@ pub fn document(
     }
     json!({
         "type": "FeatureCollection",
-        "name": routed.label,
+        "name": label,
         "attribution": OSM_ATTRIBUTION,
         "features": features,
     })
@@ -94,11 +87,12 @@ pub fn document(
 /// Writes the GeoJSON document to `path`.
 pub fn write(
     path: &Path,
-    routed: &RoutedHorizon,
+    label: &str,
+    route: &RouteHorizon,
     critical_points: &[CriticalPoint],
     release_points: &[ReleasePoint],
 ) -> Result<()> {
     load::ensure_parent_dir(path)?;
-    let text = serde_json::to_string(&document(routed, critical_points, release_points))?;
+    let text = serde_json::to_string(&document(label, route, critical_points, release_points))?;
     fs::write(path, text).with_context(|| format!("cannot write {}", path.display()))
 }

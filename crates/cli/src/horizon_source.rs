@@ -8,8 +8,8 @@ use anyhow::{bail, Context, Result};
 use clap::Args;
 use rtdas_horizon::Horizon;
 use rtdas_map::dem::{ElevationModel, SrtmTile};
-use rtdas_map::named_routes::parse_routes;
-use rtdas_map::osm::import_pbf;
+use rtdas_map::named_routes::{parse_routes, NamedRoute};
+use rtdas_map::osm::{import_pbf, RoadNetwork};
 use rtdas_map::route_horizon::{build_route_horizon, RouteHorizon, RouteHorizonConfig};
 use rtdas_map::routing::{LatLon, Router};
 
@@ -92,66 +92,131 @@ impl MapArgs {
 
     /// Builds the route's horizon.
     pub fn build(&self) -> Result<RoutedHorizon> {
-        let (label, from, to, vias) = match &self.route {
+        let request = match &self.route {
             Some(name) => {
-                let text = fs::read_to_string(&self.routes).with_context(|| {
-                    format!("cannot read routes file {}", self.routes.display())
-                })?;
-                let routes = parse_routes(&text)
-                    .with_context(|| format!("invalid routes file {}", self.routes.display()))?;
-                let Some(named) = routes.iter().find(|route| &route.name == name) else {
-                    let names: Vec<&str> = routes.iter().map(|route| route.name.as_str()).collect();
-                    bail!(
-                        "no route {name:?} in {}: it names {}",
-                        self.routes.display(),
-                        names.join(", ")
-                    );
-                };
-                let vias = named
-                    .via_deg
-                    .iter()
-                    .map(|&(lat, lon)| LatLon::new(lat, lon))
-                    .collect();
-                let (from, to) = (
-                    LatLon::new(named.from_deg.0, named.from_deg.1),
-                    LatLon::new(named.to_deg.0, named.to_deg.1),
-                );
-                (format!("{name}: {}", named.description), from, to, vias)
+                let routes = load_routes(&self.routes)?;
+                RouteRequest::named(find_route(&routes, name, &self.routes)?)
             }
             None => match (self.from, self.to) {
-                (Some(from), Some(to)) => (format!("{from} to {to}"), from, to, self.via.clone()),
+                (Some(from), Some(to)) => RouteRequest {
+                    label: format!("{from} to {to}"),
+                    from,
+                    to,
+                    vias: self.via.clone(),
+                },
                 _ => {
                     bail!("give --route NAME, or --osm FILE --dem FILE --from LAT,LON --to LAT,LON")
                 }
             },
         };
-        let osm_path = self
-            .osm
-            .clone()
-            .unwrap_or_else(|| PathBuf::from(BUNDLED_OSM));
-        let dem_paths = if self.dem.is_empty() {
+        let map = MapData::load(self.osm.as_deref(), &self.dem)?;
+        map.route(&Router::new(&map.network), &request)
+    }
+}
+
+/// What to route: a label for people, the origin, the destination and the points between.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RouteRequest {
+    /// What was asked for, for people.
+    pub label: String,
+    /// Origin.
+    pub from: LatLon,
+    /// Destination.
+    pub to: LatLon,
+    /// Points to pass on the way, in order.
+    pub vias: Vec<LatLon>,
+}
+
+impl RouteRequest {
+    /// The request of a named route: labelled `name: description`.
+    pub fn named(named: &NamedRoute) -> Self {
+        RouteRequest {
+            label: format!("{}: {}", named.name, named.description),
+            from: LatLon::new(named.from_deg.0, named.from_deg.1),
+            to: LatLon::new(named.to_deg.0, named.to_deg.1),
+            vias: named
+                .via_deg
+                .iter()
+                .map(|&(lat, lon)| LatLon::new(lat, lon))
+                .collect(),
+        }
+    }
+}
+
+/// Reads and validates a routes file.
+pub fn load_routes(path: &Path) -> Result<Vec<NamedRoute>> {
+    let text = fs::read_to_string(path)
+        .with_context(|| format!("cannot read routes file {}", path.display()))?;
+    parse_routes(&text).with_context(|| format!("invalid routes file {}", path.display()))
+}
+
+/// The route called `name` in `routes` (read from `path`), or an error listing the names.
+pub fn find_route<'a>(routes: &'a [NamedRoute], name: &str, path: &Path) -> Result<&'a NamedRoute> {
+    routes
+        .iter()
+        .find(|route| route.name == name)
+        .with_context(|| {
+            let names: Vec<&str> = routes.iter().map(|route| route.name.as_str()).collect();
+            format!(
+                "no route {name:?} in {}: it names {}",
+                path.display(),
+                names.join(", ")
+            )
+        })
+}
+
+/// A road network and an elevation model, with the files they came from (for errors).
+pub struct MapData {
+    /// The imported road network.
+    pub network: RoadNetwork,
+    /// The elevation tiles.
+    pub elevation: ElevationModel,
+    /// The OpenStreetMap file.
+    pub osm_path: PathBuf,
+    /// The elevation files.
+    pub dem_paths: Vec<PathBuf>,
+}
+
+impl MapData {
+    /// Reads and imports the OpenStreetMap extract and the SRTM tiles (the bundled Andorra
+    /// data where none are given).
+    pub fn load(osm: Option<&Path>, dem: &[PathBuf]) -> Result<Self> {
+        let osm_path = osm.map_or_else(|| PathBuf::from(BUNDLED_OSM), Path::to_path_buf);
+        let dem_paths = if dem.is_empty() {
             vec![PathBuf::from(BUNDLED_DEM)]
         } else {
-            self.dem.clone()
+            dem.to_vec()
         };
         let bytes = fs::read(&osm_path)
             .with_context(|| format!("cannot read OpenStreetMap file {}", osm_path.display()))?;
         let network =
             import_pbf(&bytes).with_context(|| format!("cannot import {}", osm_path.display()))?;
         let elevation = load_dem(&dem_paths)?;
-        let route = Router::new(&network)
-            .route(from, to, &vias)
-            .with_context(|| format!("no route in {} for {label}", osm_path.display()))?;
-        let built = build_route_horizon(&route, &elevation, &RouteHorizonConfig::default())
+        Ok(MapData {
+            network,
+            elevation,
+            osm_path,
+            dem_paths,
+        })
+    }
+
+    /// Routes `request` with `router` (made over [`MapData::network`]) and builds the
+    /// route's horizon.
+    pub fn route(&self, router: &Router<'_>, request: &RouteRequest) -> Result<RoutedHorizon> {
+        let label = &request.label;
+        let route = router
+            .route(request.from, request.to, &request.vias)
+            .with_context(|| format!("no route in {} for {label}", self.osm_path.display()))?;
+        let built = build_route_horizon(&route, &self.elevation, &RouteHorizonConfig::default())
             .with_context(|| {
                 format!(
                     "cannot build the horizon of {label} (elevation from {})",
-                    list(&dem_paths)
+                    list(&self.dem_paths)
                 )
             })?;
         let references = route.references().into_iter().map(str::to_owned).collect();
         Ok(RoutedHorizon {
-            label,
+            label: label.clone(),
             built,
             references,
         })

@@ -6,6 +6,8 @@ mod advise_command;
 mod cli;
 mod cycle_command;
 mod dashboard_command;
+mod demo_command;
+mod demo_progress;
 mod geojson;
 mod horizon_source;
 mod load;
@@ -36,6 +38,7 @@ fn main() -> ExitCode {
         Command::Adasis(AdasisCommand::Encode(args)) => adasis_encode::run(&args),
         Command::Advise(args) => advise_command::run(&args),
         Command::Dashboard(args) => dashboard_command::run(&args),
+        Command::Demo(args) => demo_command::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

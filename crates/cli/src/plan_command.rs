@@ -40,9 +40,13 @@ pub fn run(args: &PlanArgs) -> Result<()> {
             .with_context(|| format!("cannot write plot {}", path.display()))?;
     }
     match (&args.geojson, &routed) {
-        (Some(path), Some(routed)) => {
-            geojson::write(path, routed, &plan.critical_points, &plan.release_points)?
-        }
+        (Some(path), Some(routed)) => geojson::write(
+            path,
+            &routed.label,
+            &routed.built,
+            &plan.critical_points,
+            &plan.release_points,
+        )?,
         (Some(_), None) => {
             anyhow::bail!("--geojson needs a route (a horizon file has no geometry)")
         }

@@ -12,6 +12,7 @@ use plotters::style::{Color, RGBColor};
 use rtdas_horizon::units::mps_to_kmh;
 use rtdas_horizon::Horizon;
 use rtdas_planner::{Plan, ProfileMode};
+use rtdas_report::series::segment_steps;
 
 /// Grey of the legal speed limit.
 const LIMIT_COLOUR: RGBColor = RGBColor(150, 150, 150);
@@ -30,28 +31,6 @@ fn mode_colour(mode: ProfileMode) -> RGBColor {
         ProfileMode::Regen => RGBColor(0, 160, 170),
         ProfileMode::Brake => RGBColor(200, 0, 120),
     }
-}
-
-/// Per-segment values as a step line of (km, km/h).
-fn steps(horizon: &Horizon, value_kmh: impl Fn(usize) -> Option<f64>) -> Vec<Vec<(f64, f64)>> {
-    let mut runs: Vec<Vec<(f64, f64)>> = vec![Vec::new()];
-    for index in 0..horizon.segments().len() {
-        let (start_km, end_km) = (
-            horizon.boundaries_m()[index] / 1000.0,
-            horizon.boundaries_m()[index + 1] / 1000.0,
-        );
-        match value_kmh(index) {
-            Some(value) => {
-                if let Some(run) = runs.last_mut() {
-                    run.push((start_km, value));
-                    run.push((end_km, value));
-                }
-            }
-            None => runs.push(Vec::new()),
-        }
-    }
-    runs.retain(|run| !run.is_empty());
-    runs
 }
 
 /// Draws the plan figure to an SVG file.
@@ -87,7 +66,7 @@ pub fn draw(path: &Path, horizon: &Horizon, plan: &Plan, vehicle: &str) -> Resul
         .light_line_style(WHITE.mix(0.0))
         .draw()
         .map_err(|error| anyhow!("{error}"))?;
-    let limits = steps(horizon, |index| {
+    let limits = segment_steps(horizon, |index| {
         horizon.segments()[index].speed_limit_mps.map(mps_to_kmh)
     });
     for (run_index, run) in limits.into_iter().enumerate() {
@@ -100,7 +79,7 @@ pub fn draw(path: &Path, horizon: &Horizon, plan: &Plan, vehicle: &str) -> Resul
             });
         }
     }
-    let cruise = steps(horizon, |index| {
+    let cruise = segment_steps(horizon, |index| {
         Some(mps_to_kmh(plan.cruise_speed_mps[index]))
     });
     for (run_index, run) in cruise.into_iter().enumerate() {

@@ -63,7 +63,8 @@ pub fn run(args: &RouteArgs) -> Result<()> {
     if let Some(path) = &args.geojson {
         geojson::write(
             path,
-            &routed,
+            &routed.label,
+            &routed.built,
             &critical_points,
             release_points.as_deref().unwrap_or(&[]),
         )?;

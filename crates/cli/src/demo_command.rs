@@ -1,0 +1,311 @@
+//! `rtdas demo`: the whole system on a real road in one command. Builds the named routes
+//! over the bundled Andorra data (the road network imported once, the routes found in
+//! parallel), plans each for every vehicle, drives it with and without the advice, and
+//! writes the validation report (`report.html`, self-contained), the results
+//! (`results.json`) and each route's GeoJSON; a short summary goes to standard output.
+//!
+//! A comparison that cannot be run (the hybrid, until the simulator has its powertrain) is
+//! shown with its error in the report and the summary, and the demo goes on.
+
+use std::fs;
+use std::io::{self, Write};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use anyhow::{Context, Result};
+use clap::{Args, ValueEnum};
+use rayon::prelude::{IntoParallelRefIterator, ParallelIterator};
+use rtdas_map::named_routes::NamedRoute;
+use rtdas_map::routing::Router;
+use rtdas_map::OSM_ATTRIBUTION;
+use rtdas_planner::style::DriverStyle;
+use rtdas_planner::{DecelerationModelKind, Planner, RegenModel};
+use rtdas_report::{
+    render_html, results_document, summary_rows, ModelSettings, Report, RouteRun, SummaryRow,
+    VehicleRun,
+};
+use rtdas_simulator::{compare, ComparisonSettings};
+use rtdas_vehicle::Vehicle;
+use serde_json::json;
+
+use crate::cli::CoastModeArg;
+use crate::demo_progress::Progress;
+use crate::geojson;
+use crate::horizon_source::{
+    find_route, load_routes, MapData, RouteRequest, RoutedHorizon, BUNDLED_ROUTES,
+};
+use crate::load;
+use crate::table::Table;
+
+/// The vehicles the demo drives when none are given.
+pub const DEMO_VEHICLES: [&str; 2] = ["vehicles/ice-compact.toml", "vehicles/hybrid-thesis.toml"];
+/// The regeneration model of every plan and comparison (the simulator's comparison uses it).
+const REGEN_MODEL: RegenModel = RegenModel::Exact;
+
+/// Formats of the summary on standard output.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum DemoFormat {
+    /// A table.
+    Table,
+    /// One JSON object: the files written and a row per route x vehicle.
+    Json,
+}
+
+/// Arguments of `demo`.
+#[derive(Debug, Args)]
+pub struct DemoArgs {
+    /// Folder for report.html, results.json and ROUTE.geojson.
+    #[arg(long, value_name = "DIR", default_value = "out/demo")]
+    pub out: PathBuf,
+    /// A named route of the routes file (repeat for more); every route of the file by default.
+    #[arg(long = "route", value_name = "NAME")]
+    pub route_names: Vec<String>,
+    /// Routes file.
+    #[arg(long, value_name = "FILE", default_value = BUNDLED_ROUTES)]
+    pub routes: PathBuf,
+    /// OpenStreetMap extract (PBF); the bundled Andorra extract by default.
+    #[arg(long, value_name = "FILE")]
+    pub osm: Option<PathBuf>,
+    /// SRTM elevation tile(s) (repeat for more); the bundled N42E001 tile by default.
+    #[arg(long, value_name = "FILE")]
+    pub dem: Vec<PathBuf>,
+    /// Vehicle file (repeat for more); vehicles/ice-compact.toml and
+    /// vehicles/hybrid-thesis.toml by default.
+    #[arg(long = "vehicle", value_name = "FILE")]
+    pub vehicles: Vec<PathBuf>,
+    /// Driver style: eco, normal, sporty, or a style TOML file.
+    #[arg(long, value_name = "STYLE", default_value = "normal")]
+    pub style: String,
+    /// How conventional cars coast when released.
+    #[arg(long, value_enum, default_value = "neutral")]
+    pub coast_mode: CoastModeArg,
+    /// Simulation time step, s.
+    #[arg(long, value_name = "S", default_value_t = 0.1)]
+    pub time_step_s: f64,
+    /// Summary format on standard output.
+    #[arg(long, value_enum, default_value = "table")]
+    pub format: DemoFormat,
+    /// No progress bars (they are hidden anyway when standard error is not a terminal).
+    #[arg(long)]
+    pub no_progress: bool,
+}
+
+/// A vehicle file and what it holds.
+struct LoadedVehicle {
+    file: String,
+    vehicle: Vehicle,
+}
+
+/// The routes asked for, in order.
+fn selected_routes(args: &DemoArgs) -> Result<Vec<NamedRoute>> {
+    let routes = load_routes(&args.routes)?;
+    if args.route_names.is_empty() {
+        return Ok(routes);
+    }
+    args.route_names
+        .iter()
+        .map(|name| find_route(&routes, name, &args.routes).cloned())
+        .collect()
+}
+
+/// Plans and compares one vehicle on one route; failures become the run's error texts.
+fn drive(
+    routed: &RoutedHorizon,
+    loaded: &LoadedVehicle,
+    style: &DriverStyle,
+    args: &DemoArgs,
+) -> VehicleRun {
+    let vehicle = &loaded.vehicle;
+    let horizon = &routed.built.horizon;
+    let model = DecelerationModelKind::for_vehicle(vehicle, args.coast_mode.into(), REGEN_MODEL);
+    let plan = Planner::new(vehicle, style.clone(), model)
+        .map(|planner| planner.plan(horizon))
+        .map_err(|error| error.to_string());
+    let mut settings = ComparisonSettings::new(vehicle, style.clone());
+    settings.coast_mode = args.coast_mode.into();
+    settings.simulation.time_step_s = args.time_step_s;
+    let comparison = compare(vehicle, horizon, &settings).map_err(|error| error.to_string());
+    VehicleRun {
+        vehicle_file: loaded.file.clone(),
+        vehicle_name: vehicle.name.clone(),
+        fuel_lower_heating_value_j_per_kg: vehicle.engine.fuel.lower_heating_value_j_per_kg,
+        plan,
+        comparison,
+    }
+}
+
+/// Runs `rtdas demo`.
+pub fn run(args: &DemoArgs) -> Result<()> {
+    let started = Instant::now();
+    let progress = Progress::new(!args.no_progress);
+    let named = selected_routes(args)?;
+    let vehicle_files: Vec<PathBuf> = if args.vehicles.is_empty() {
+        DEMO_VEHICLES.iter().map(PathBuf::from).collect()
+    } else {
+        args.vehicles.clone()
+    };
+    let vehicles = vehicle_files
+        .iter()
+        .map(|path| {
+            Ok(LoadedVehicle {
+                file: path.display().to_string(),
+                vehicle: load::vehicle(path)?,
+            })
+        })
+        .collect::<Result<Vec<_>>>()?;
+    let style = load::style(&args.style)?;
+
+    let step = progress.spinner("reading the OpenStreetMap extract and the SRTM tiles");
+    let map = MapData::load(args.osm.as_deref(), &args.dem)?;
+    let router = Router::new(&map.network);
+    step.finish_with_message(format!(
+        "road network of {}: {} nodes",
+        map.osm_path.display(),
+        map.network.node_count()
+    ));
+
+    let step = progress.bar(named.len(), "routing and building horizons");
+    let routed = named
+        .par_iter()
+        .map(|route| {
+            let built = map.route(&router, &RouteRequest::named(route));
+            step.inc(1);
+            built
+        })
+        .collect::<Result<Vec<RoutedHorizon>>>()?;
+    step.finish_with_message(format!("{} routes built", routed.len()));
+
+    let jobs: Vec<(usize, usize)> = (0..routed.len())
+        .flat_map(|route| (0..vehicles.len()).map(move |vehicle| (route, vehicle)))
+        .collect();
+    let step = progress.bar(jobs.len(), "planning and driving with and without advice");
+    let runs: Vec<VehicleRun> = jobs
+        .par_iter()
+        .map(|&(route, vehicle)| {
+            let run = drive(&routed[route], &vehicles[vehicle], &style, args);
+            step.inc(1);
+            run
+        })
+        .collect();
+    step.finish_with_message(format!("{} route x vehicle runs", jobs.len()));
+
+    let step = progress.spinner("writing the report");
+    fs::create_dir_all(&args.out)
+        .with_context(|| format!("cannot create folder {}", args.out.display()))?;
+    let mut geojson_paths = Vec::with_capacity(routed.len());
+    let mut route_runs = Vec::with_capacity(routed.len());
+    let mut runs = runs.into_iter();
+    for (route, built) in named.iter().zip(routed) {
+        let route_runs_of: Vec<VehicleRun> = runs.by_ref().take(vehicles.len()).collect();
+        let path = args.out.join(format!("{}.geojson", route.name));
+        let (critical, release) = route_runs_of
+            .iter()
+            .find_map(|run| run.plan.as_ref().ok())
+            .map_or((&[][..], &[][..]), |plan| {
+                (&plan.critical_points[..], &plan.release_points[..])
+            });
+        geojson::write(&path, &built.label, &built.built, critical, release)?;
+        geojson_paths.push(path);
+        route_runs.push(RouteRun {
+            name: route.name.clone(),
+            description: route.description.clone(),
+            route: built.built,
+            references: built.references,
+            runs: route_runs_of,
+        });
+    }
+    let report = Report {
+        settings: ModelSettings {
+            style: style.name.clone(),
+            coast_mode: args.coast_mode.into(),
+            regen_model: REGEN_MODEL,
+            time_step_s: args.time_step_s,
+        },
+        routes: route_runs,
+        generator: format!("rtdas {}", env!("CARGO_PKG_VERSION")),
+    };
+    let report_path = args.out.join("report.html");
+    let results_path = args.out.join("results.json");
+    write_file(&report_path, &render_html(&report)?)?;
+    let results = serde_json::to_string_pretty(&results_document(&report)?)?;
+    write_file(&results_path, &results)?;
+    step.finish_with_message(format!("report written to {}", report_path.display()));
+
+    let rows = summary_rows(&report);
+    let stdout = io::stdout();
+    let mut out = stdout.lock();
+    match args.format {
+        DemoFormat::Json => {
+            let document = json!({
+                "report": report_path,
+                "results": results_path,
+                "geojson": geojson_paths,
+                "elapsed_s": started.elapsed().as_secs_f64(),
+                "attribution": OSM_ATTRIBUTION,
+                "rows": rows,
+            });
+            serde_json::to_writer_pretty(&mut out, &document)?;
+            writeln!(out)?;
+        }
+        DemoFormat::Table => {
+            write!(out, "{}", summary_table(&rows))?;
+            writeln!(
+                out,
+                "\nreport: {}\nresults: {}\nGeoJSON: {}\n{:.1} s. Map data {OSM_ATTRIBUTION}",
+                report_path.display(),
+                results_path.display(),
+                list(&geojson_paths),
+                started.elapsed().as_secs_f64()
+            )?;
+        }
+    }
+    Ok(())
+}
+
+fn write_file(path: &Path, text: &str) -> Result<()> {
+    fs::write(path, text).with_context(|| format!("cannot write {}", path.display()))
+}
+
+fn list(paths: &[PathBuf]) -> String {
+    paths
+        .iter()
+        .map(|path| path.display().to_string())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The terminal summary: one line per route x vehicle.
+fn summary_table(rows: &[SummaryRow]) -> String {
+    let mut table = Table::new(&[
+        "route",
+        "vehicle",
+        "L/100 km baseline",
+        "L/100 km RTDAS",
+        "saved %",
+        "time lost s",
+        "advices",
+        "note",
+    ]);
+    for row in rows {
+        let mut cells = vec![row.route.clone(), row.vehicle_label().to_owned()];
+        match (&row.figures, &row.error) {
+            (Some(figures), _) => cells.extend([
+                format!("{:.2}", figures.fuel_l_per_100km.baseline),
+                format!("{:.2}", figures.fuel_l_per_100km.rtdas),
+                format!("{:.2}", figures.savings_percent),
+                format!("{:.1}", figures.time_loss_s),
+                figures.advices.to_string(),
+                String::new(),
+            ]),
+            (None, error) => {
+                cells.extend(std::iter::repeat(String::new()).take(5));
+                cells.push(format!(
+                    "not simulated: {}",
+                    error.as_deref().unwrap_or("no comparison")
+                ));
+            }
+        }
+        table.row(cells);
+    }
+    table.render()
+}

@@ -1,0 +1,95 @@
+//! What a report is made from: per route its geometry and horizon, per vehicle its plan and
+//! its comparison with and without the advice (or why there is none), and the model
+//! settings of every run.
+
+use rtdas_map::route_horizon::RouteHorizon;
+use rtdas_planner::{CoastMode, Plan, RegenModel};
+use rtdas_simulator::Comparison;
+use serde::Serialize;
+
+/// The settings every run of a report used.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModelSettings {
+    /// The driver style's name (`eco`, `normal`, `sporty` or a file's).
+    pub style: String,
+    /// How conventional cars coast when released.
+    pub coast_mode: CoastMode,
+    /// The regenerative deceleration model of hybrids.
+    pub regen_model: RegenModel,
+    /// Simulation time step, s.
+    pub time_step_s: f64,
+}
+
+/// One vehicle on one route.
+#[derive(Debug, Clone)]
+pub struct VehicleRun {
+    /// The vehicle file, as given (e.g. `vehicles/ice-compact.toml`).
+    pub vehicle_file: String,
+    /// The vehicle's name from its file.
+    pub vehicle_name: String,
+    /// The lower heating value of its fuel, J/kg (turns the traces' fuel energy into mass).
+    pub fuel_lower_heating_value_j_per_kg: f64,
+    /// The planner's plan of the route for this vehicle, or why there is none.
+    pub plan: Result<Plan, String>,
+    /// Both runs and their difference, or why they could not be run.
+    pub comparison: Result<Comparison, String>,
+}
+
+/// One route with every vehicle driven over it.
+#[derive(Debug, Clone)]
+pub struct RouteRun {
+    /// The route's name (`andorra-la-vella--pas-de-la-casa`).
+    pub name: String,
+    /// What it is, for people.
+    pub description: String,
+    /// Its horizon, the position and elevation of every segment boundary.
+    pub route: RouteHorizon,
+    /// The `ref=*` values of the ways it follows, in order.
+    pub references: Vec<String>,
+    /// One per vehicle, in the order given.
+    pub runs: Vec<VehicleRun>,
+}
+
+/// Everything one report shows.
+#[derive(Debug, Clone)]
+pub struct Report {
+    /// The settings of every run.
+    pub settings: ModelSettings,
+    /// The routes, in the order given.
+    pub routes: Vec<RouteRun>,
+    /// The software that made the results (e.g. `rtdas 0.1.0`), shown in the footer.
+    pub generator: String,
+}
+
+impl RouteRun {
+    /// The critical points of the route: those of the first vehicle with a plan (they
+    /// depend on the style and the road only, not on the vehicle).
+    pub fn critical_points(&self) -> &[rtdas_planner::critical_points::CriticalPoint] {
+        self.runs
+            .iter()
+            .find_map(|run| run.plan.as_ref().ok())
+            .map_or(&[], |plan| plan.critical_points.as_slice())
+    }
+
+    /// The position at `offset_m` along the route, degrees (latitude, longitude), linear
+    /// between segment boundaries.
+    pub fn position_at(&self, offset_m: f64) -> (f64, f64) {
+        position_at(&self.route, offset_m)
+    }
+}
+
+/// The position at `offset_m` along a route's horizon, degrees (latitude, longitude),
+/// linear between segment boundaries, clamped to the route.
+pub fn position_at(route: &RouteHorizon, offset_m: f64) -> (f64, f64) {
+    let horizon = &route.horizon;
+    let boundaries = horizon.boundaries_m();
+    let index = horizon.segment_index_at(offset_m);
+    let (start_m, end_m) = (boundaries[index], boundaries[index + 1]);
+    let fraction = ((offset_m - start_m) / (end_m - start_m)).clamp(0.0, 1.0);
+    let (lat0, lon0) = route.positions_deg[index];
+    let (lat1, lon1) = route.positions_deg[index + 1];
+    (
+        lat0 + fraction * (lat1 - lat0),
+        lon0 + fraction * (lon1 - lon0),
+    )
+}

@@ -1,0 +1,207 @@
+//! The report page: one self-contained HTML document (inline CSS and SVG; no script, no
+//! font, image or style sheet from the network; the only link is the ODbL attribution's)
+//! with the data sources and their attributions, the model settings, the summary table
+//! and a section per route ([`crate::route_section`]).
+
+use std::fmt::Write;
+
+use rtdas_map::{OSM_ATTRIBUTION, SRTM_ATTRIBUTION};
+use rtdas_planner::{CoastMode, RegenModel};
+
+use crate::error::ReportError;
+use crate::escape::escape_html;
+use crate::input::Report;
+use crate::route_section::route_section;
+use crate::summary::{summary_rows, SummaryRow};
+
+/// The page's style sheet, inlined into its head.
+const STYLE: &str = include_str!("report.css");
+/// The link of the OpenStreetMap copyright page in [`OSM_ATTRIBUTION`].
+pub const OSM_COPYRIGHT_URL: &str = "https://www.openstreetmap.org/copyright";
+
+/// `value` with `decimals` decimals, or a dash if it is not finite.
+pub(crate) fn number(value: f64, decimals: usize) -> String {
+    if value.is_finite() {
+        format!("{value:.decimals$}")
+    } else {
+        "–".to_owned()
+    }
+}
+
+/// A table cell with a right-aligned number.
+pub(crate) fn number_cell(value: f64, decimals: usize) -> String {
+    format!(r#"<td class="number">{}</td>"#, number(value, decimals))
+}
+
+/// The OpenStreetMap attribution as HTML, its copyright page a link.
+pub fn osm_attribution_html() -> String {
+    escape_html(OSM_ATTRIBUTION).replace(
+        OSM_COPYRIGHT_URL,
+        &format!(r#"<a href="{OSM_COPYRIGHT_URL}">{OSM_COPYRIGHT_URL}</a>"#),
+    )
+}
+
+/// The page of `report`.
+pub fn render_html(report: &Report) -> Result<String, ReportError> {
+    let mut html = String::new();
+    let _ = write!(
+        html,
+        r#"<!DOCTYPE html>
+<html lang="en">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<title>rtdas validation report</title>
+<style>
+{STYLE}</style>
+</head>
+<body>
+<header>
+<h1>rtdas validation report</h1>
+<p>Each route is driven twice per vehicle by the same human-like driver model: once without
+advice (baseline) and once releasing the gas pedal where the planner says (RTDAS), on the
+road's real slopes, curves, speed limits and junctions. The fuel, time and braking of both
+runs are compared below, route by route.</p>
+<div class="sources" id="sources">
+<p>Map data {osm}.</p>
+<p>Elevation: {srtm} (public domain).</p>
+</div>
+</header>
+"#,
+        osm = osm_attribution_html(),
+        srtm = escape_html(SRTM_ATTRIBUTION),
+    );
+    html.push_str(&settings_section(report));
+    html.push_str(&summary_section(&summary_rows(report)));
+    for (index, route) in report.routes.iter().enumerate() {
+        html.push_str(&route_section(route, index)?);
+    }
+    let _ = write!(
+        html,
+        r#"<footer>
+<p>Made by {generator}. Map data {osm}. Elevation: {srtm}.</p>
+</footer>
+</body>
+</html>
+"#,
+        generator = escape_html(&report.generator),
+        osm = osm_attribution_html(),
+        srtm = escape_html(SRTM_ATTRIBUTION),
+    );
+    Ok(html)
+}
+
+/// The model settings every run used.
+fn settings_section(report: &Report) -> String {
+    let settings = &report.settings;
+    format!(
+        r#"<section id="settings">
+<h2>Model settings</h2>
+<table>
+<tr><th>driver style</th><td>{style}</td></tr>
+<tr><th>coast mode (conventional cars)</th><td>{coast}</td></tr>
+<tr><th>regeneration model (hybrids)</th><td>{regen}</td></tr>
+<tr><th>simulation time step</th><td>{step} s</td></tr>
+</table>
+</section>
+"#,
+        style = escape_html(&settings.style),
+        coast = coast_mode_text(settings.coast_mode),
+        regen = regen_model_text(settings.regen_model),
+        step = settings.time_step_s,
+    )
+}
+
+/// What a coasting mode means.
+fn coast_mode_text(mode: CoastMode) -> &'static str {
+    match mode {
+        CoastMode::Neutral => "neutral (clutch open, engine idling)",
+        CoastMode::InGear => "in-gear (fuel cut-off, engine braking)",
+    }
+}
+
+/// What a regeneration model means.
+fn regen_model_text(model: RegenModel) -> &'static str {
+    match model {
+        RegenModel::Seed => "seed (constant force F_const, eqs. 5.21-5.29)",
+        RegenModel::Exact => "exact (machine torque and power limits in the gear used)",
+    }
+}
+
+/// The electrical figures of a row as text (`–` for none).
+fn electrical_text(row: &SummaryRow) -> String {
+    let Some(figures) = &row.figures else {
+        return String::new();
+    };
+    if figures.electrical.is_empty() {
+        return "–".to_owned();
+    }
+    figures
+        .electrical
+        .iter()
+        .map(|(name, both)| match name.strip_suffix("_j") {
+            Some(short) => format!(
+                "{}: {} / {} kJ",
+                escape_html(short),
+                number(both.baseline / 1000.0, 0),
+                number(both.rtdas / 1000.0, 0)
+            ),
+            None => format!(
+                "{}: {} / {}",
+                escape_html(name),
+                number(both.baseline, 3),
+                number(both.rtdas, 3)
+            ),
+        })
+        .collect::<Vec<_>>()
+        .join("<br>")
+}
+
+/// The table of every route x vehicle.
+pub fn summary_section(rows: &[SummaryRow]) -> String {
+    let mut html = String::from(
+        r#"<section id="summary">
+<h2>Summary</h2>
+<table class="summary">
+<tr><th>route</th><th>vehicle</th><th>fuel baseline (L/100 km)</th><th>fuel RTDAS (L/100 km)</th><th>fuel baseline (g)</th><th>fuel RTDAS (g)</th><th>fuel saved (%)</th><th>time lost (s)</th><th>advices followed</th><th>friction brakes baseline (kJ)</th><th>friction brakes RTDAS (kJ)</th><th>max deceleration RTDAS (m/s²)</th><th>max deceleration while advised (m/s²)</th><th>electrical / regenerated energy, baseline / RTDAS</th></tr>
+"#,
+    );
+    for row in rows {
+        let _ = write!(
+            html,
+            r#"<tr><td>{}</td><td title="{}">{}</td>"#,
+            escape_html(&row.route),
+            escape_html(&row.vehicle),
+            escape_html(row.vehicle_label())
+        );
+        match (&row.figures, &row.error) {
+            (Some(figures), _) => {
+                let cells = [
+                    number_cell(figures.fuel_l_per_100km.baseline, 2),
+                    number_cell(figures.fuel_l_per_100km.rtdas, 2),
+                    number_cell(figures.fuel_g.baseline, 1),
+                    number_cell(figures.fuel_g.rtdas, 1),
+                    number_cell(figures.savings_percent, 2),
+                    number_cell(figures.time_loss_s, 1),
+                    number_cell(figures.advices as f64, 0),
+                    number_cell(figures.friction_brake_energy_j.baseline / 1000.0, 0),
+                    number_cell(figures.friction_brake_energy_j.rtdas / 1000.0, 0),
+                    number_cell(figures.rtdas_max_deceleration_mps2, 2),
+                    number_cell(figures.advised_max_deceleration_mps2, 2),
+                ];
+                html.push_str(&cells.concat());
+                let _ = write!(html, "<td>{}</td>", electrical_text(row));
+            }
+            (None, error) => {
+                let _ = write!(
+                    html,
+                    r#"<td class="error" colspan="12">not simulated: {}</td>"#,
+                    escape_html(error.as_deref().unwrap_or("no comparison"))
+                );
+            }
+        }
+        html.push_str("</tr>\n");
+    }
+    html.push_str("</table>\n</section>\n");
+    html
+}

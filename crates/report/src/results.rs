@@ -1,0 +1,79 @@
+//! `results.json`: every comparison of a report, machine-readable (`docs/formats.md`,
+//! format `rtdas-demo-results` version 1).
+
+use rtdas_map::{OSM_ATTRIBUTION, SRTM_ATTRIBUTION};
+use serde::Serialize;
+use serde_json::{json, Value};
+
+use crate::error::ReportError;
+use crate::input::Report;
+
+/// The format name of the document.
+pub const RESULTS_FORMAT_NAME: &str = "rtdas-demo-results";
+/// The format version of the document.
+pub const RESULTS_FORMAT_VERSION: u32 = 1;
+
+fn to_json(value: &impl Serialize, what: &str) -> Result<Value, ReportError> {
+    serde_json::to_value(value).map_err(|error| ReportError::Json {
+        what: what.to_owned(),
+        message: error.to_string(),
+    })
+}
+
+/// The results document of `report`.
+pub fn results_document(report: &Report) -> Result<Value, ReportError> {
+    let mut routes = Vec::with_capacity(report.routes.len());
+    for route in &report.routes {
+        let built = &route.route;
+        let mut runs = Vec::with_capacity(route.runs.len());
+        for run in &route.runs {
+            let plan = match &run.plan {
+                Ok(plan) => json!({
+                    "model": plan.model.name(),
+                    "critical_points": plan.critical_points.len(),
+                    "release_points": plan.release_points.len(),
+                }),
+                Err(_) => Value::Null,
+            };
+            let comparison = match &run.comparison {
+                Ok(comparison) => to_json(comparison, "a comparison")?,
+                Err(_) => Value::Null,
+            };
+            let error = run
+                .comparison
+                .as_ref()
+                .err()
+                .or(run.plan.as_ref().err())
+                .cloned();
+            runs.push(json!({
+                "vehicle": run.vehicle_name,
+                "vehicle_file": run.vehicle_file,
+                "plan": plan,
+                "comparison": comparison,
+                "error": error,
+            }));
+        }
+        let elevations = &built.elevations_m;
+        routes.push(json!({
+            "name": route.name,
+            "description": route.description,
+            "length_m": built.horizon.length_m(),
+            "climb_m": built.climb_m,
+            "descent_m": built.descent_m,
+            "start_elevation_m": elevations.first(),
+            "end_elevation_m": elevations.last(),
+            "segments": built.horizon.segments().len(),
+            "references": route.references,
+            "runs": runs,
+        }));
+    }
+    Ok(json!({
+        "format": RESULTS_FORMAT_NAME,
+        "version": RESULTS_FORMAT_VERSION,
+        "generator": report.generator,
+        "attribution": OSM_ATTRIBUTION,
+        "elevation_attribution": SRTM_ATTRIBUTION,
+        "settings": to_json(&report.settings, "the settings")?,
+        "routes": routes,
+    }))
+}
