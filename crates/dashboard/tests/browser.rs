@@ -1,9 +1,9 @@
 //! The page in a real browser (issue 6, point 3): Debian's headless Chromium driven by
-//! chromedriver (W3C WebDriver over HTTP on 127.0.0.1) loads the dashboard served
-//! in-process, waits for the advisor's cues and checks what the DOM shows against the
-//! replay: the no-advice state, a release countdown (distance, seconds, target speed and
-//! reason), the release being due, and a replay file's bad lines. Screenshots are kept
-//! in `target/dashboard-browser/`.
+//! chromedriver (W3C WebDriver over HTTP on 127.0.0.1, the client in `rtdas-browser`)
+//! loads the dashboard served in-process, waits for the advisor's cues and checks what the
+//! DOM shows against the replay: the no-advice state, a release countdown (distance,
+//! seconds, target speed and reason), the release being due, and a replay file's bad
+//! lines. Screenshots are kept in `target/dashboard-browser/`.
 //!
 //! Needs /usr/bin/chromium and /usr/bin/chromedriver (`apt-get install -y chromium
 //! chromium-driver`), hence ignored by default; CI runs it with
@@ -12,22 +12,20 @@
 mod support;
 
 use std::fs;
-use std::net::{SocketAddr, TcpListener};
-use std::path::{Path, PathBuf};
-use std::process::{Child, Command, Stdio};
+use std::net::SocketAddr;
+use std::path::PathBuf;
 use std::sync::mpsc;
 use std::thread;
 use std::time::{Duration, Instant};
 
 use rtdas_advisor::Advisory;
+use rtdas_browser::{Driver, Session};
 use rtdas_dashboard::server::run;
 use rtdas_dashboard::{
     header_line, parse_replay, sample_line, Dashboard, DashboardSettings, ParsedReplay, Replay,
 };
-use serde_json::{json, Value};
+use serde_json::Value;
 
-const CHROMIUM: &str = "/usr/bin/chromium";
-const CHROMEDRIVER: &str = "/usr/bin/chromedriver";
 const ROUTE: &str = "andorra-la-vella--sant-julia-de-loria";
 
 /// Longest wait for one state of the page.
@@ -53,146 +51,9 @@ fn serve(source: &str, replay: ParsedReplay, speedup: f64) -> SocketAddr {
         .expect("the dashboard bound a port")
 }
 
-/// chromedriver on a free port, ended when dropped.
-struct Driver {
-    child: Child,
-    base: String,
-    agent: ureq::Agent,
-}
-
-impl Driver {
-    fn start() -> Self {
-        for program in [CHROMIUM, CHROMEDRIVER] {
-            assert!(
-                Path::new(program).exists(),
-                "{program} is missing: apt-get install -y chromium chromium-driver"
-            );
-        }
-        let port = TcpListener::bind("127.0.0.1:0")
-            .expect("a free port")
-            .local_addr()
-            .expect("addr")
-            .port();
-        let child = Command::new(CHROMEDRIVER)
-            .arg(format!("--port={port}"))
-            .stdout(Stdio::null())
-            .stderr(Stdio::null())
-            .spawn()
-            .expect("chromedriver starts");
-        let agent = ureq::AgentBuilder::new()
-            .timeout(Duration::from_secs(60))
-            .build();
-        let driver = Driver {
-            child,
-            base: format!("http://127.0.0.1:{port}"),
-            agent,
-        };
-        let since = Instant::now();
-        loop {
-            let ready = driver
-                .agent
-                .get(&format!("{}/status", driver.base))
-                .call()
-                .ok()
-                .and_then(|response| response.into_string().ok())
-                .and_then(|text| serde_json::from_str::<Value>(&text).ok())
-                .is_some_and(|status| status["value"]["ready"] == true);
-            if ready {
-                return driver;
-            }
-            assert!(
-                since.elapsed() < Duration::from_secs(20),
-                "chromedriver did not get ready"
-            );
-            thread::sleep(Duration::from_millis(100));
-        }
-    }
-
-    fn request(&self, method: &str, path: &str, body: Option<Value>) -> Value {
-        let request = self.agent.request(method, &format!("{}{path}", self.base));
-        let response = match body {
-            Some(body) => request
-                .set("Content-Type", "application/json")
-                .send_string(&body.to_string()),
-            None => request.call(),
-        };
-        match response {
-            Ok(response) => {
-                let text = response.into_string().expect("a reply from chromedriver");
-                serde_json::from_str::<Value>(&text).expect("JSON from chromedriver")["value"]
-                    .take()
-            }
-            Err(ureq::Error::Status(status, response)) => {
-                panic!(
-                    "{method} {path}: {status} {}",
-                    response.into_string().unwrap_or_default()
-                )
-            }
-            Err(error) => panic!("{method} {path}: {error}"),
-        }
-    }
-
-    /// A headless Chromium session with a fresh profile.
-    fn session(&self, profile: &Path) -> Session<'_> {
-        let args = [
-            "--headless",
-            "--no-sandbox",
-            "--disable-gpu",
-            "--disable-quic",
-            "--no-first-run",
-            "--disable-background-networking",
-            "--disable-component-update",
-            "--disable-sync",
-            "--window-size=1280,800",
-            "--hide-scrollbars",
-        ];
-        let mut args: Vec<String> = args.iter().map(|arg| arg.to_string()).collect();
-        args.push(format!("--user-data-dir={}", profile.display()));
-        let capabilities = json!({"capabilities": {"alwaysMatch": {
-            "browserName": "chrome",
-            "goog:chromeOptions": {"binary": CHROMIUM, "args": args},
-        }}});
-        let value = self.request("POST", "/session", Some(capabilities));
-        let id = value["sessionId"]
-            .as_str()
-            .expect("a session id")
-            .to_owned();
-        Session { driver: self, id }
-    }
-}
-
-impl Drop for Driver {
-    fn drop(&mut self) {
-        let _ = self.child.kill();
-        let _ = self.child.wait();
-    }
-}
-
-struct Session<'a> {
-    driver: &'a Driver,
-    id: String,
-}
-
-impl Session<'_> {
-    fn open(&self, url: &str) {
-        self.driver.request(
-            "POST",
-            &format!("/session/{}/url", self.id),
-            Some(json!({"url": url})),
-        );
-    }
-
-    fn script(&self, script: &str) -> Value {
-        self.driver.request(
-            "POST",
-            &format!("/session/{}/execute/sync", self.id),
-            Some(json!({"script": script, "args": []})),
-        )
-    }
-
-    /// What the page shows: the cue's state and texts, the frame drawn, the banner.
-    fn shown(&self) -> Value {
-        self.script(
+/// What the page shows: the cue's state and texts, the frame drawn, the banner.
+fn shown(session: &Session<'_>) -> Value {
+    session.script(
             "const text = (id) => document.getElementById(id).textContent;
              if (!window.dashboard) return null;
              return {state: document.getElementById('cue').dataset.state,
@@ -205,77 +66,25 @@ impl Session<'_> {
                      problems: document.getElementById('problems').hidden ? '' : text('problems'),
                      critical_marks: document.querySelectorAll('#strip .critical-line').length,
                      profile_lines: document.querySelectorAll('#strip line[class^=profile-]').length};",
-        )
-    }
+    )
+}
 
-    /// Waits until the page shows a state accepted by `wanted`, then pauses its drawing.
-    fn pause_at(&self, what: &str, wanted: impl Fn(&Value) -> bool) -> Value {
-        let since = Instant::now();
-        loop {
-            let shown = self.shown();
-            if !shown.is_null() && wanted(&shown) {
-                self.script("dashboard.pause();");
-                // What is drawn now (a frame may have come between the two scripts).
-                return self.shown();
-            }
-            assert!(
-                since.elapsed() < PATIENCE,
-                "the page never showed {what}; last: {shown}"
-            );
-            thread::sleep(Duration::from_millis(15));
+/// Waits until the page shows a state accepted by `wanted`, then pauses its drawing.
+fn pause_at(session: &Session<'_>, what: &str, wanted: impl Fn(&Value) -> bool) -> Value {
+    let since = Instant::now();
+    loop {
+        let shown = shown(session);
+        if !shown.is_null() && wanted(&shown) {
+            session.script("dashboard.pause();");
+            // What is drawn now (a frame may have come between the two scripts).
+            return self::shown(session);
         }
+        assert!(
+            since.elapsed() < PATIENCE,
+            "the page never showed {what}; last: {shown}"
+        );
+        thread::sleep(Duration::from_millis(15));
     }
-
-    fn screenshot(&self, path: &Path) {
-        let value = self
-            .driver
-            .request("GET", &format!("/session/{}/screenshot", self.id), None);
-        let png = base64_decode(value.as_str().expect("base64 text"));
-        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n", "a PNG");
-        fs::write(path, png).expect("write the screenshot");
-        eprintln!("screenshot: {}", path.display());
-    }
-}
-
-impl Drop for Session<'_> {
-    fn drop(&mut self) {
-        let _ = self
-            .driver
-            .agent
-            .delete(&format!("{}/session/{}", self.driver.base, self.id))
-            .call();
-    }
-}
-
-/// Standard base64 (RFC 4648, with padding), as WebDriver sends screenshots.
-fn base64_decode(text: &str) -> Vec<u8> {
-    let value = |byte: u8| match byte {
-        b'A'..=b'Z' => byte - b'A',
-        b'a'..=b'z' => byte - b'a' + 26,
-        b'0'..=b'9' => byte - b'0' + 52,
-        b'+' => 62,
-        b'/' => 63,
-        other => panic!("not base64: {other}"),
-    };
-    let bytes: Vec<u8> = text
-        .bytes()
-        .filter(|byte| !byte.is_ascii_whitespace())
-        .collect();
-    let mut out = Vec::with_capacity(bytes.len() / 4 * 3);
-    for quad in bytes.chunks(4) {
-        let data: Vec<u8> = quad
-            .iter()
-            .copied()
-            .filter(|&byte| byte != b'=')
-            .map(value)
-            .collect();
-        let word = data
-            .iter()
-            .fold(0u32, |word, &six| (word << 6) | u32::from(six))
-            << (6 * (4 - data.len()));
-        out.extend_from_slice(&word.to_be_bytes()[1..data.len()]);
-    }
-    out
 }
 
 fn screenshots_dir() -> PathBuf {
@@ -294,21 +103,6 @@ fn broken_file(replay: &Replay, count: usize) -> String {
 }
 
 #[test]
-fn base64_decodes_the_rfc_4648_vectors() {
-    for (text, plain) in [
-        ("", ""),
-        ("Zg==", "f"),
-        ("Zm8=", "fo"),
-        ("Zm9v", "foo"),
-        ("Zm9vYg==", "foob"),
-        ("Zm9vYmE=", "fooba"),
-        ("Zm9vYmFy", "foobar"),
-    ] {
-        assert_eq!(base64_decode(text), plain.as_bytes(), "{text}");
-    }
-}
-
-#[test]
 #[ignore = "needs Debian's chromium and chromium-driver; CI runs it with --ignored"]
 fn the_page_shows_the_advisors_cues_in_headless_chromium() {
     let replay = support::andorra_replay(ROUTE);
@@ -324,7 +118,7 @@ fn the_page_shows_the_advisors_cues_in_headless_chromium() {
     {
         let session = driver.session(&profile.join("fast"));
         session.open(&format!("http://{fast}/"));
-        let shown = session.pause_at("a release countdown", |shown| {
+        let shown = pause_at(&session, "a release countdown", |shown| {
             shown["state"] == "release"
                 && shown["distance"]
                     .as_str()
@@ -393,7 +187,9 @@ fn the_page_shows_the_advisors_cues_in_headless_chromium() {
         session.screenshot(&dir.join("release-countdown.png"));
         session.script("dashboard.resume();");
 
-        let shown = session.pause_at("the release due", |shown| shown["state"] == "release_due");
+        let shown = pause_at(&session, "the release due", |shown| {
+            shown["state"] == "release_due"
+        });
         eprintln!("release due: {shown}");
         assert_eq!(shown["headline"], "Release the gas");
         assert_eq!(shown["distance"], "now");
@@ -409,7 +205,7 @@ fn the_page_shows_the_advisors_cues_in_headless_chromium() {
     {
         let session = driver.session(&profile.join("slow"));
         session.open(&format!("http://{slow}/"));
-        let shown = session.pause_at("no advice", |shown| {
+        let shown = pause_at(&session, "no advice", |shown| {
             shown["state"] == "no_advice" && !shown["index"].is_null()
         });
         eprintln!("no advice: {shown}");
@@ -435,7 +231,7 @@ fn the_page_shows_the_advisors_cues_in_headless_chromium() {
     {
         let session = driver.session(&profile.join("broken"));
         session.open(&format!("http://{broken}/"));
-        let shown = session.pause_at("the bad lines", |shown| {
+        let shown = pause_at(&session, "the bad lines", |shown| {
             shown["problems"]
                 .as_str()
                 .is_some_and(|text| !text.is_empty())

@@ -81,6 +81,8 @@ fn plot(
                 .configure_mesh()
                 .x_desc(DISTANCE_LABEL)
                 .y_desc(frame.y_label)
+                .axis_desc_style(("sans-serif", 15))
+                .label_style(("sans-serif", 13))
                 .light_line_style(WHITE.mix(0.0))
                 .draw()?;
             draw(&mut chart)?;
