@@ -306,7 +306,7 @@ fn results_have_the_documented_keys_and_agree_with_the_summary_and_the_page() {
                 run["plan"]["release_points"].as_u64().expect("n")
             );
             assert!(demo.html.contains(&format!(
-                r#"<tr><th colspan="6">{} release points</th>"#,
+                r#"<tr><th colspan="6">total ({} release points)</th>"#,
                 events.len()
             )));
         }

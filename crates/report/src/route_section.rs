@@ -129,7 +129,7 @@ pub fn events_table(comparison: &Comparison) -> String {
     }
     let _ = writeln!(
         html,
-        r#"<tr><th colspan="6">{} release points</th>{}{}</tr>
+        r#"<tr><th colspan="6">total ({} release points)</th>{}{}</tr>
 </table></div>"#,
         comparison.events.len(),
         number_cell(saved_g, 2),
