@@ -24,17 +24,17 @@ use rtdas_report::{
     render_html, results_document, summary_rows, ModelSettings, Report, RouteRun, SummaryRow,
     VehicleRun,
 };
-use rtdas_simulator::{compare, ComparisonSettings};
+use rtdas_simulator::compare;
 use rtdas_vehicle::Vehicle;
 use serde_json::json;
 
-use crate::cli::CoastModeArg;
 use crate::demo_progress::Progress;
 use crate::geojson;
 use crate::horizon_source::{
-    find_route, load_routes, MapData, RouteRequest, RoutedHorizon, BUNDLED_ROUTES,
+    find_route, list, load_routes, MapData, MapFiles, RouteRequest, RoutedHorizon,
 };
 use crate::load;
+use crate::simulate_command::SimulationArgs;
 use crate::table::Table;
 
 /// The vehicles the demo drives when none are given.
@@ -60,28 +60,16 @@ pub struct DemoArgs {
     /// A named route of the routes file (repeat for more); every route of the file by default.
     #[arg(long = "route", value_name = "NAME")]
     pub route_names: Vec<String>,
-    /// Routes file.
-    #[arg(long, value_name = "FILE", default_value = BUNDLED_ROUTES)]
-    pub routes: PathBuf,
-    /// OpenStreetMap extract (PBF); the bundled Andorra extract by default.
-    #[arg(long, value_name = "FILE")]
-    pub osm: Option<PathBuf>,
-    /// SRTM elevation tile(s) (repeat for more); the bundled N42E001 tile by default.
-    #[arg(long, value_name = "FILE")]
-    pub dem: Vec<PathBuf>,
+    /// The data files.
+    #[command(flatten)]
+    pub files: MapFiles,
     /// Vehicle file (repeat for more); vehicles/ice-compact.toml and
     /// vehicles/hybrid-thesis.toml by default.
     #[arg(long = "vehicle", value_name = "FILE")]
     pub vehicles: Vec<PathBuf>,
-    /// Driver style: eco, normal, sporty, or a style TOML file.
-    #[arg(long, value_name = "STYLE", default_value = "normal")]
-    pub style: String,
-    /// How conventional cars coast when released.
-    #[arg(long, value_enum, default_value = "neutral")]
-    pub coast_mode: CoastModeArg,
-    /// Simulation time step, s.
-    #[arg(long, value_name = "S", default_value_t = 0.1)]
-    pub time_step_s: f64,
+    /// Style, coasting and time step.
+    #[command(flatten)]
+    pub model: SimulationArgs,
     /// Summary format on standard output.
     #[arg(long, value_enum, default_value = "table")]
     pub format: DemoFormat,
@@ -98,13 +86,13 @@ struct LoadedVehicle {
 
 /// The routes asked for, in order.
 fn selected_routes(args: &DemoArgs) -> Result<Vec<NamedRoute>> {
-    let routes = load_routes(&args.routes)?;
+    let routes = load_routes(&args.files.routes)?;
     if args.route_names.is_empty() {
         return Ok(routes);
     }
     args.route_names
         .iter()
-        .map(|name| find_route(&routes, name, &args.routes).cloned())
+        .map(|name| find_route(&routes, name, &args.files.routes).cloned())
         .collect()
 }
 
@@ -117,13 +105,12 @@ fn drive(
 ) -> VehicleRun {
     let vehicle = &loaded.vehicle;
     let horizon = &routed.built.horizon;
-    let model = DecelerationModelKind::for_vehicle(vehicle, args.coast_mode.into(), REGEN_MODEL);
+    let model =
+        DecelerationModelKind::for_vehicle(vehicle, args.model.coast_mode.into(), REGEN_MODEL);
     let plan = Planner::new(vehicle, style.clone(), model)
         .map(|planner| planner.plan(horizon))
         .map_err(|error| error.to_string());
-    let mut settings = ComparisonSettings::new(vehicle, style.clone());
-    settings.coast_mode = args.coast_mode.into();
-    settings.simulation.time_step_s = args.time_step_s;
+    let settings = args.model.settings(vehicle, style.clone());
     let comparison = compare(vehicle, horizon, &settings).map_err(|error| error.to_string());
     VehicleRun {
         vehicle_file: loaded.file.clone(),
@@ -153,10 +140,10 @@ pub fn run(args: &DemoArgs) -> Result<()> {
             })
         })
         .collect::<Result<Vec<_>>>()?;
-    let style = load::style(&args.style)?;
+    let style = load::style(&args.model.style)?;
 
     let step = progress.spinner("reading the OpenStreetMap extract and the SRTM tiles");
-    let map = MapData::load(args.osm.as_deref(), &args.dem)?;
+    let map = MapData::load(&args.files)?;
     let router = Router::new(&map.network);
     step.finish_with_message(format!(
         "road network of {}: {} nodes",
@@ -217,9 +204,9 @@ pub fn run(args: &DemoArgs) -> Result<()> {
     let report = Report {
         settings: ModelSettings {
             style: style.name.clone(),
-            coast_mode: args.coast_mode.into(),
+            coast_mode: args.model.coast_mode.into(),
             regen_model: REGEN_MODEL,
-            time_step_s: args.time_step_s,
+            time_step_s: args.model.time_step_s,
         },
         routes: route_runs,
         generator: format!("rtdas {}", env!("CARGO_PKG_VERSION")),
@@ -264,14 +251,6 @@ pub fn run(args: &DemoArgs) -> Result<()> {
 
 fn write_file(path: &Path, text: &str) -> Result<()> {
     fs::write(path, text).with_context(|| format!("cannot write {}", path.display()))
-}
-
-fn list(paths: &[PathBuf]) -> String {
-    paths
-        .iter()
-        .map(|path| path.display().to_string())
-        .collect::<Vec<_>>()
-        .join(", ")
 }
 
 /// The terminal summary: one line per route x vehicle.

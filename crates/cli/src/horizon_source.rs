@@ -43,6 +43,22 @@ pub fn parse_position(text: &str) -> Result<LatLon, String> {
     Ok(LatLon::new(lat, lon))
 }
 
+/// The files routes are built from: the routes file, the OpenStreetMap extract and the
+/// elevation tiles (the bundled Andorra data by default).
+#[derive(Debug, Args)]
+pub struct MapFiles {
+    /// Routes file (the named routes of --route).
+    #[arg(long, value_name = "FILE", default_value = BUNDLED_ROUTES)]
+    pub routes: PathBuf,
+    /// OpenStreetMap extract (PBF); the bundled Andorra extract by default.
+    #[arg(long, value_name = "FILE")]
+    pub osm: Option<PathBuf>,
+    /// SRTM elevation tile(s), .hgt or .hgt.zip, named like N42E001.hgt (repeat for more);
+    /// the bundled N42E001 tile by default.
+    #[arg(long, value_name = "FILE")]
+    pub dem: Vec<PathBuf>,
+}
+
 /// The route-building options shared by `route` and `plan`.
 #[derive(Debug, Args)]
 pub struct MapArgs {
@@ -50,15 +66,9 @@ pub struct MapArgs {
     /// bundled Andorra data unless --osm/--dem say otherwise.
     #[arg(long, value_name = "NAME", conflicts_with_all = ["from", "to", "via"])]
     pub route: Option<String>,
-    /// Routes file for --route.
-    #[arg(long, value_name = "FILE", default_value = BUNDLED_ROUTES)]
-    pub routes: PathBuf,
-    /// OpenStreetMap extract (PBF).
-    #[arg(long, value_name = "FILE")]
-    pub osm: Option<PathBuf>,
-    /// SRTM elevation tile(s), .hgt or .hgt.zip, named like N42E001.hgt (repeat for more).
-    #[arg(long, value_name = "FILE")]
-    pub dem: Vec<PathBuf>,
+    /// The data files.
+    #[command(flatten)]
+    pub files: MapFiles,
     /// Origin, LAT,LON in degrees.
     #[arg(long, value_name = "LAT,LON", value_parser = parse_position, allow_hyphen_values = true)]
     pub from: Option<LatLon>,
@@ -84,18 +94,18 @@ impl MapArgs {
     /// Whether any route option was given.
     pub fn is_given(&self) -> bool {
         self.route.is_some()
-            || self.osm.is_some()
+            || self.files.osm.is_some()
             || self.from.is_some()
             || self.to.is_some()
-            || !self.dem.is_empty()
+            || !self.files.dem.is_empty()
     }
 
     /// Builds the route's horizon.
     pub fn build(&self) -> Result<RoutedHorizon> {
         let request = match &self.route {
             Some(name) => {
-                let routes = load_routes(&self.routes)?;
-                RouteRequest::named(find_route(&routes, name, &self.routes)?)
+                let routes = load_routes(&self.files.routes)?;
+                RouteRequest::named(find_route(&routes, name, &self.files.routes)?)
             }
             None => match (self.from, self.to) {
                 (Some(from), Some(to)) => RouteRequest {
@@ -109,7 +119,7 @@ impl MapArgs {
                 }
             },
         };
-        let map = MapData::load(self.osm.as_deref(), &self.dem)?;
+        let map = MapData::load(&self.files)?;
         map.route(&Router::new(&map.network), &request)
     }
 }
@@ -180,12 +190,15 @@ pub struct MapData {
 impl MapData {
     /// Reads and imports the OpenStreetMap extract and the SRTM tiles (the bundled Andorra
     /// data where none are given).
-    pub fn load(osm: Option<&Path>, dem: &[PathBuf]) -> Result<Self> {
-        let osm_path = osm.map_or_else(|| PathBuf::from(BUNDLED_OSM), Path::to_path_buf);
-        let dem_paths = if dem.is_empty() {
+    pub fn load(files: &MapFiles) -> Result<Self> {
+        let osm_path = files
+            .osm
+            .clone()
+            .unwrap_or_else(|| PathBuf::from(BUNDLED_OSM));
+        let dem_paths = if files.dem.is_empty() {
             vec![PathBuf::from(BUNDLED_DEM)]
         } else {
-            dem.to_vec()
+            files.dem.clone()
         };
         let bytes = fs::read(&osm_path)
             .with_context(|| format!("cannot read OpenStreetMap file {}", osm_path.display()))?;
@@ -223,7 +236,8 @@ impl MapData {
     }
 }
 
-fn list(paths: &[PathBuf]) -> String {
+/// Paths for people: `a, b, c`.
+pub fn list(paths: &[PathBuf]) -> String {
     paths
         .iter()
         .map(|path| path.display().to_string())

@@ -8,10 +8,12 @@ use std::path::PathBuf;
 
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
+use rtdas_planner::style::DriverStyle;
 use rtdas_simulator::{
     compare, human_trace, ComparisonSettings, PidDriver, PidGains, Road, Simulation, StopSettings,
     TraceFollower,
 };
+use rtdas_vehicle::Vehicle;
 use serde_json::{json, Value};
 
 use crate::cli::CoastModeArg;
@@ -28,6 +30,32 @@ pub enum SimulateFormat {
     Json,
 }
 
+/// The model options of a simulation: the driver style, how a conventional car coasts and
+/// the time step.
+#[derive(Debug, Args)]
+pub struct SimulationArgs {
+    /// Driver style: eco, normal, sporty, or a style TOML file.
+    #[arg(long, value_name = "STYLE", default_value = "normal")]
+    pub style: String,
+    /// How the car coasts when released.
+    #[arg(long, value_enum, default_value = "neutral")]
+    pub coast_mode: CoastModeArg,
+    /// Simulation time step, s.
+    #[arg(long, value_name = "S", default_value_t = 0.1)]
+    pub time_step_s: f64,
+}
+
+impl SimulationArgs {
+    /// The comparison settings of `vehicle` with `style` (loaded from [`Self::style`]) and
+    /// these options.
+    pub fn settings(&self, vehicle: &Vehicle, style: DriverStyle) -> ComparisonSettings {
+        let mut settings = ComparisonSettings::new(vehicle, style);
+        settings.coast_mode = self.coast_mode.into();
+        settings.simulation.time_step_s = self.time_step_s;
+        settings
+    }
+}
+
 /// Arguments of `simulate`.
 #[derive(Debug, Args)]
 pub struct SimulateArgs {
@@ -40,15 +68,9 @@ pub struct SimulateArgs {
     /// Vehicle file (TOML); conventional cars only so far.
     #[arg(long, value_name = "FILE")]
     pub vehicle: PathBuf,
-    /// Driver style: eco, normal, sporty, or a style TOML file.
-    #[arg(long, value_name = "STYLE", default_value = "normal")]
-    pub style: String,
-    /// How the car coasts when released.
-    #[arg(long, value_enum, default_value = "neutral")]
-    pub coast_mode: CoastModeArg,
-    /// Simulation time step, s.
-    #[arg(long, value_name = "S", default_value_t = 0.1)]
-    pub time_step_s: f64,
+    /// Style, coasting and time step.
+    #[command(flatten)]
+    pub model: SimulationArgs,
     /// Also drive in RTDAS mode and compare.
     #[arg(long)]
     pub compare: bool,
@@ -61,10 +83,9 @@ pub struct SimulateArgs {
 pub fn run(args: &SimulateArgs) -> Result<()> {
     let (horizon, routed) = horizon_source::horizon(args.horizon.as_deref(), &args.map)?;
     let vehicle = load::vehicle(&args.vehicle)?;
-    let style = load::style(&args.style)?;
-    let mut settings = ComparisonSettings::new(&vehicle, style);
-    settings.coast_mode = args.coast_mode.into();
-    settings.simulation.time_step_s = args.time_step_s;
+    let settings = args
+        .model
+        .settings(&vehicle, load::style(&args.model.style)?);
     if let Some(routed) = &routed {
         eprintln!("{}\nMap data {}", routed.label, rtdas_map::OSM_ATTRIBUTION);
     }

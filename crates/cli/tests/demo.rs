@@ -356,38 +356,28 @@ fn one_route_and_one_vehicle_can_be_chosen_and_bad_names_are_errors() {
     assert_eq!(count(&demo.html, r#"<svg class="route-map""#), 1);
     let _ = fs::remove_dir_all(&demo.dir);
 
-    let output = Command::new(env!("CARGO_BIN_EXE_rtdas"))
-        .args([
-            "demo",
-            "--no-progress",
-            "--route",
-            "andorra-la-vella--ordino",
-        ])
-        .current_dir(repo())
-        .output()
-        .expect("run rtdas");
-    assert!(!output.status.success());
-    let stderr = String::from_utf8_lossy(&output.stderr);
+    let stderr = failure(&["--route", "andorra-la-vella--ordino"]);
     assert!(
         stderr.contains("no route \"andorra-la-vella--ordino\" in data/routes.toml: it names andorra-la-vella--pas-de-la-casa"),
         "{stderr}"
     );
-    let output = Command::new(env!("CARGO_BIN_EXE_rtdas"))
-        .args([
-            "demo",
-            "--no-progress",
-            "--vehicle",
-            "vehicles/no-such-car.toml",
-        ])
-        .current_dir(repo())
-        .output()
-        .expect("run rtdas");
-    assert!(!output.status.success());
-    let stderr = String::from_utf8_lossy(&output.stderr);
+    let stderr = failure(&["--vehicle", "vehicles/no-such-car.toml"]);
     assert!(
         stderr.contains("cannot read vehicle file vehicles/no-such-car.toml"),
         "{stderr}"
     );
+}
+
+/// The standard error of `rtdas demo` with `args`, which must fail.
+fn failure(args: &[&str]) -> String {
+    let output = Command::new(env!("CARGO_BIN_EXE_rtdas"))
+        .args(["demo", "--no-progress"])
+        .args(args)
+        .current_dir(repo())
+        .output()
+        .expect("run rtdas");
+    assert!(!output.status.success(), "rtdas demo {args:?} succeeded");
+    String::from_utf8_lossy(&output.stderr).into_owned()
 }
 
 #[test]

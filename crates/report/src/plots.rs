@@ -126,6 +126,29 @@ fn lines(
     Ok(())
 }
 
+/// The lines of the baseline and the RTDAS run.
+fn both_runs(
+    chart: &mut Chart<'_, '_>,
+    baseline: Vec<(f64, f64)>,
+    rtdas: Vec<(f64, f64)>,
+    width: u32,
+) -> Result<(), DrawError> {
+    lines(
+        chart,
+        vec![baseline],
+        BASELINE_COLOUR,
+        width,
+        "baseline run (no advice)",
+    )?;
+    lines(
+        chart,
+        vec![rtdas],
+        RTDAS_COLOUR,
+        width,
+        "RTDAS run (advice followed)",
+    )
+}
+
 /// The distance axis of a route, km.
 fn distance_range(route: &RouteRun) -> (f64, f64) {
     (0.0, (route.route.horizon.length_m() / 1000.0).max(1e-3))
@@ -186,20 +209,7 @@ pub fn speed_plot(route: &RouteRun, run: &VehicleRun) -> Result<String, ReportEr
     plot(frame, |chart| {
         lines(chart, limits, LIMIT_COLOUR, 2, "speed limit")?;
         if let Some((baseline, rtdas)) = traces {
-            lines(
-                chart,
-                vec![baseline],
-                BASELINE_COLOUR,
-                1,
-                "baseline run (no advice)",
-            )?;
-            lines(
-                chart,
-                vec![rtdas],
-                RTDAS_COLOUR,
-                1,
-                "RTDAS run (advice followed)",
-            )?;
+            both_runs(chart, baseline, rtdas, 1)?;
         }
         if let Ok(plan) = &run.plan {
             lines(chart, vec![profile], PROFILE_COLOUR, 1, "planner's profile")?;
@@ -235,20 +245,5 @@ pub fn fuel_plot(route: &RouteRun, run: &VehicleRun) -> Option<Result<String, Re
         y_label: FUEL_LABEL,
         legend: Some(SeriesLabelPosition::UpperLeft),
     };
-    Some(plot(frame, |chart| {
-        lines(
-            chart,
-            vec![baseline],
-            BASELINE_COLOUR,
-            2,
-            "baseline run (no advice)",
-        )?;
-        lines(
-            chart,
-            vec![rtdas],
-            RTDAS_COLOUR,
-            2,
-            "RTDAS run (advice followed)",
-        )
-    }))
+    Some(plot(frame, |chart| both_runs(chart, baseline, rtdas, 2)))
 }
