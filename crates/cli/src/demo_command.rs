@@ -121,17 +121,14 @@ fn drive(
     }
 }
 
-/// Runs `rtdas demo`.
-pub fn run(args: &DemoArgs) -> Result<()> {
-    let started = Instant::now();
-    let progress = Progress::new(!args.no_progress);
-    let named = selected_routes(args)?;
-    let vehicle_files: Vec<PathBuf> = if args.vehicles.is_empty() {
+/// The vehicle files given, or the demo's two.
+fn load_vehicles(args: &DemoArgs) -> Result<Vec<LoadedVehicle>> {
+    let files: Vec<PathBuf> = if args.vehicles.is_empty() {
         DEMO_VEHICLES.iter().map(PathBuf::from).collect()
     } else {
         args.vehicles.clone()
     };
-    let vehicles = vehicle_files
+    files
         .iter()
         .map(|path| {
             Ok(LoadedVehicle {
@@ -139,9 +136,15 @@ pub fn run(args: &DemoArgs) -> Result<()> {
                 vehicle: load::vehicle(path)?,
             })
         })
-        .collect::<Result<Vec<_>>>()?;
-    let style = load::style(&args.model.style)?;
+        .collect()
+}
 
+/// Imports the map data once and builds every route's horizon over one router, in parallel.
+fn build_routes(
+    args: &DemoArgs,
+    named: &[NamedRoute],
+    progress: Progress,
+) -> Result<Vec<RoutedHorizon>> {
     let step = progress.spinner("reading the OpenStreetMap extract and the SRTM tiles");
     let map = MapData::load(&args.files)?;
     let router = Router::new(&map.network);
@@ -150,7 +153,6 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         map.osm_path.display(),
         map.network.node_count()
     ));
-
     let step = progress.bar(named.len(), "routing and building horizons");
     let routed = named
         .par_iter()
@@ -161,31 +163,56 @@ pub fn run(args: &DemoArgs) -> Result<()> {
         })
         .collect::<Result<Vec<RoutedHorizon>>>()?;
     step.finish_with_message(format!("{} routes built", routed.len()));
+    Ok(routed)
+}
 
+/// Every route x vehicle, in parallel; route by route, vehicle by vehicle.
+fn drive_all(
+    routed: &[RoutedHorizon],
+    vehicles: &[LoadedVehicle],
+    style: &DriverStyle,
+    args: &DemoArgs,
+    progress: Progress,
+) -> Vec<VehicleRun> {
     let jobs: Vec<(usize, usize)> = (0..routed.len())
         .flat_map(|route| (0..vehicles.len()).map(move |vehicle| (route, vehicle)))
         .collect();
     let step = progress.bar(jobs.len(), "planning and driving with and without advice");
-    let runs: Vec<VehicleRun> = jobs
+    let runs = jobs
         .par_iter()
         .map(|&(route, vehicle)| {
-            let run = drive(&routed[route], &vehicles[vehicle], &style, args);
+            let run = drive(&routed[route], &vehicles[vehicle], style, args);
             step.inc(1);
             run
         })
         .collect();
     step.finish_with_message(format!("{} route x vehicle runs", jobs.len()));
+    runs
+}
 
-    let step = progress.spinner("writing the report");
-    fs::create_dir_all(&args.out)
-        .with_context(|| format!("cannot create folder {}", args.out.display()))?;
-    let mut geojson_paths = Vec::with_capacity(routed.len());
-    let mut route_runs = Vec::with_capacity(routed.len());
+/// The files the demo wrote.
+struct Written {
+    report: PathBuf,
+    results: PathBuf,
+    geojson: Vec<PathBuf>,
+}
+
+/// The report's routes, each with its runs; writes each route's GeoJSON on the way (with
+/// the release points of the first vehicle that has a plan).
+fn assemble_routes(
+    out: &Path,
+    named: &[NamedRoute],
+    routed: Vec<RoutedHorizon>,
+    runs: Vec<VehicleRun>,
+    geojson_paths: &mut Vec<PathBuf>,
+) -> Result<Vec<RouteRun>> {
+    let per_route = runs.len() / routed.len().max(1);
     let mut runs = runs.into_iter();
+    let mut route_runs = Vec::with_capacity(routed.len());
     for (route, built) in named.iter().zip(routed) {
-        let route_runs_of: Vec<VehicleRun> = runs.by_ref().take(vehicles.len()).collect();
-        let path = args.out.join(format!("{}.geojson", route.name));
-        let (critical, release) = route_runs_of
+        let runs: Vec<VehicleRun> = runs.by_ref().take(per_route).collect();
+        let path = out.join(format!("{}.geojson", route.name));
+        let (critical, release) = runs
             .iter()
             .find_map(|run| run.plan.as_ref().ok())
             .map_or((&[][..], &[][..]), |plan| {
@@ -198,9 +225,30 @@ pub fn run(args: &DemoArgs) -> Result<()> {
             description: route.description.clone(),
             route: built.built,
             references: built.references,
-            runs: route_runs_of,
+            runs,
         });
     }
+    Ok(route_runs)
+}
+
+/// Runs `rtdas demo`.
+pub fn run(args: &DemoArgs) -> Result<()> {
+    let started = Instant::now();
+    let progress = Progress::new(!args.no_progress);
+    let named = selected_routes(args)?;
+    let vehicles = load_vehicles(args)?;
+    let style = load::style(&args.model.style)?;
+    let routed = build_routes(args, &named, progress)?;
+    let runs = drive_all(&routed, &vehicles, &style, args, progress);
+
+    let step = progress.spinner("writing the report");
+    fs::create_dir_all(&args.out)
+        .with_context(|| format!("cannot create folder {}", args.out.display()))?;
+    let mut written = Written {
+        report: args.out.join("report.html"),
+        results: args.out.join("results.json"),
+        geojson: Vec::with_capacity(named.len()),
+    };
     let report = Report {
         settings: ModelSettings {
             style: style.name.clone(),
@@ -208,25 +256,31 @@ pub fn run(args: &DemoArgs) -> Result<()> {
             regen_model: REGEN_MODEL,
             time_step_s: args.model.time_step_s,
         },
-        routes: route_runs,
+        routes: assemble_routes(&args.out, &named, routed, runs, &mut written.geojson)?,
         generator: format!("rtdas {}", env!("CARGO_PKG_VERSION")),
     };
-    let report_path = args.out.join("report.html");
-    let results_path = args.out.join("results.json");
-    write_file(&report_path, &render_html(&report)?)?;
+    write_file(&written.report, &render_html(&report)?)?;
     let results = serde_json::to_string_pretty(&results_document(&report)?)?;
-    write_file(&results_path, &results)?;
-    step.finish_with_message(format!("report written to {}", report_path.display()));
+    write_file(&written.results, &results)?;
+    step.finish_with_message(format!("report written to {}", written.report.display()));
+    print_summary(args.format, &summary_rows(&report), &written, started)
+}
 
-    let rows = summary_rows(&report);
+/// The summary on standard output.
+fn print_summary(
+    format: DemoFormat,
+    rows: &[SummaryRow],
+    written: &Written,
+    started: Instant,
+) -> Result<()> {
     let stdout = io::stdout();
     let mut out = stdout.lock();
-    match args.format {
+    match format {
         DemoFormat::Json => {
             let document = json!({
-                "report": report_path,
-                "results": results_path,
-                "geojson": geojson_paths,
+                "report": written.report,
+                "results": written.results,
+                "geojson": written.geojson,
                 "elapsed_s": started.elapsed().as_secs_f64(),
                 "attribution": OSM_ATTRIBUTION,
                 "rows": rows,
@@ -235,13 +289,13 @@ pub fn run(args: &DemoArgs) -> Result<()> {
             writeln!(out)?;
         }
         DemoFormat::Table => {
-            write!(out, "{}", summary_table(&rows))?;
+            write!(out, "{}", summary_table(rows))?;
             writeln!(
                 out,
                 "\nreport: {}\nresults: {}\nGeoJSON: {}\n{:.1} s. Map data {OSM_ATTRIBUTION}",
-                report_path.display(),
-                results_path.display(),
-                list(&geojson_paths),
+                written.report.display(),
+                written.results.display(),
+                list(&written.geojson),
                 started.elapsed().as_secs_f64()
             )?;
         }

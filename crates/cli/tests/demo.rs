@@ -213,6 +213,46 @@ fn each_route_has_one_map_with_every_critical_and_release_point_of_the_results()
         ] {
             assert!(map.contains(mark), "route {index}: {mark}");
         }
+        // North up, one scale for both axes: the start-to-end vector on the map points as
+        // it does on the ground (the GeoJSON's first and last positions).
+        let pixel = |class: &str| {
+            let opening = format!(r#"class="{class}" cx=""#);
+            let at = map.find(&opening).expect(class) + opening.len();
+            let numbers: Vec<f64> = map[at..]
+                .split('"')
+                .step_by(2)
+                .take(2)
+                .map(|number| number.parse().expect("a coordinate"))
+                .collect();
+            (numbers[0], numbers[1])
+        };
+        let ((x0, y0), (x1, y1)) = (pixel("start"), pixel("end"));
+        let path = demo.dir.join(format!("{}.geojson", ROUTES[index]));
+        let geojson: Value =
+            serde_json::from_str(&fs::read_to_string(path).expect("GeoJSON")).expect("JSON");
+        let segments: Vec<&Value> = geojson["features"]
+            .as_array()
+            .expect("features")
+            .iter()
+            .filter(|feature| feature["properties"]["feature"] == "segment")
+            .collect();
+        let position = |feature: &Value, vertex: usize| {
+            let point = &feature["geometry"]["coordinates"][vertex];
+            (
+                point[1].as_f64().expect("lat"),
+                point[0].as_f64().expect("lon"),
+            )
+        };
+        let (lat0, lon0) = position(segments[0], 0);
+        let (lat1, lon1) = position(segments[segments.len() - 1], 1);
+        let east = (lon1 - lon0) * ((lat0 + lat1) / 2.0).to_radians().cos();
+        let north = lat1 - lat0;
+        let ground_deg = east.atan2(north).to_degrees();
+        let map_deg = (x1 - x0).atan2(y0 - y1).to_degrees();
+        assert!(
+            (ground_deg - map_deg).abs() < 0.5,
+            "route {index}: bearing {ground_deg:.2} deg on the ground, {map_deg:.2} deg on the map"
+        );
     }
 }
 

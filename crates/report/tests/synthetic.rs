@@ -217,3 +217,52 @@ fn snapshots_of_the_summary_the_map_and_the_events() {
     let comparison = route.runs[0].comparison.as_ref().expect("compared");
     insta::assert_snapshot!("events", events_table(comparison));
 }
+
+/// The number after `name="` in `element`.
+fn attribute(element: &str, name: &str) -> f64 {
+    let start = element.find(&format!(" {name}=\"")).expect(name) + name.len() + 3;
+    let end = start + element[start..].find('"').expect("closing quote");
+    element[start..end].parse().expect("a number")
+}
+
+#[test]
+fn the_scale_bar_measures_the_road_on_the_map() {
+    let report = report();
+    let svg = route_map(&report.routes[0]);
+    let element = |class: &str| {
+        let start = svg.find(&format!("class=\"{class}\"")).expect(class);
+        &svg[start..start + svg[start..].find('>').expect("tag end")]
+    };
+    let (start, end) = (element("start"), element("end"));
+    let road_px = attribute(end, "cx") - attribute(start, "cx");
+    assert!(
+        (attribute(end, "cy") - attribute(start, "cy")).abs() < 0.05,
+        "an east-west road"
+    );
+    // The bar: `M x0,y V y H x1 V y` and its label.
+    let bar = element("scale-bar");
+    let path = &svg[svg.find(bar).expect("bar")..];
+    let d = &path[path.find("d=\"M").expect("path") + 4..];
+    let d = &d[..d.find('"').expect("end of path")];
+    let x0: f64 = d.split(',').next().expect("x0").parse().expect("x0");
+    let x1: f64 = d
+        .split('H')
+        .nth(1)
+        .and_then(|rest| rest.split('V').next())
+        .expect("x1")
+        .parse()
+        .expect("x1");
+    let text_end = path.find("</text>").expect("a label");
+    let label = &path[path[..text_end].rfind('>').expect("text") + 1..text_end];
+    let bar_m = match label.strip_suffix(" km") {
+        Some(km) => km.parse::<f64>().expect("km") * 1000.0,
+        None => label.strip_suffix(" m").expect("m").parse().expect("m"),
+    };
+    // 2000 m of road measured with the bar; the pixels are rounded to 0.1.
+    let road_m = road_px / (x1 - x0) * bar_m;
+    assert!(
+        (road_m - 2000.0).abs() < 2000.0 * 0.002 + 1.0,
+        "{road_m} m with a {label} bar of {} px",
+        x1 - x0
+    );
+}
