@@ -83,12 +83,19 @@ fn electrical_figures(
     baseline: &SimulationReport,
     rtdas: &SimulationReport,
 ) -> BTreeMap<String, BothRuns> {
-    let (Ok(Value::Object(baseline)), Ok(Value::Object(rtdas))) =
-        (serde_json::to_value(baseline), serde_json::to_value(rtdas))
-    else {
+    match (serde_json::to_value(baseline), serde_json::to_value(rtdas)) {
+        (Ok(baseline), Ok(rtdas)) => electrical_fields(&baseline, &rtdas),
+        _ => BTreeMap::new(),
+    }
+}
+
+/// The numeric fields of two serialised run reports whose names have one of
+/// [`ELECTRICAL_FIGURE_WORDS`], by name.
+fn electrical_fields(baseline: &Value, rtdas: &Value) -> BTreeMap<String, BothRuns> {
+    let Some(fields) = baseline.as_object() else {
         return BTreeMap::new();
     };
-    baseline
+    fields
         .iter()
         .filter(|(name, _)| {
             ELECTRICAL_FIGURE_WORDS
@@ -150,4 +157,44 @@ pub fn summary_rows(report: &Report) -> Vec<SummaryRow> {
             })
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use serde_json::json;
+
+    use super::{electrical_fields, BothRuns};
+
+    #[test]
+    fn a_conventional_report_has_no_electrical_figures() {
+        let report = json!({"fuel_j": 1.0e8, "fuel_g": 2300.0, "friction_brake_energy_j": 1.2e7, "gear_shifts": 40});
+        assert!(electrical_fields(&report, &report).is_empty());
+    }
+
+    #[test]
+    fn a_hybrids_electrical_figures_are_picked_by_name() {
+        let baseline = json!({"fuel_j": 1.0e8, "regenerated_energy_j": 2.0e6,
+                              "electric_machine_energy_j": 3.0e6, "battery_final_soc": 0.55,
+                              "motor_mode": "blended"});
+        let rtdas = json!({"fuel_j": 0.9e8, "regenerated_energy_j": 2.5e6,
+                           "electric_machine_energy_j": 3.5e6, "battery_final_soc": 0.57});
+        let fields = electrical_fields(&baseline, &rtdas);
+        let names: Vec<&str> = fields.keys().map(String::as_str).collect();
+        // Text values are not figures; names in order.
+        assert_eq!(
+            names,
+            [
+                "battery_final_soc",
+                "electric_machine_energy_j",
+                "regenerated_energy_j"
+            ]
+        );
+        assert_eq!(
+            fields["regenerated_energy_j"],
+            BothRuns {
+                baseline: 2.0e6,
+                rtdas: 2.5e6
+            }
+        );
+    }
 }
