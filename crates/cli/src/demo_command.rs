@@ -24,7 +24,7 @@ use rtdas_report::{
     render_html, results_document, summary_rows, ModelSettings, Report, RouteRun, SummaryRow,
     VehicleRun,
 };
-use rtdas_simulator::compare;
+use rtdas_simulator::{compare, SimulationSettings};
 use rtdas_vehicle::Vehicle;
 use serde_json::json;
 
@@ -238,6 +238,13 @@ pub fn run(args: &DemoArgs) -> Result<()> {
     let named = selected_routes(args)?;
     let vehicles = load_vehicles(args)?;
     let style = load::style(&args.model.style)?;
+    // The runs would all fail on a bad step: say so once, before the work.
+    SimulationSettings {
+        time_step_s: args.model.time_step_s,
+        ..SimulationSettings::default()
+    }
+    .validate()
+    .context("invalid --time-step-s")?;
     let routed = build_routes(args, &named, progress)?;
     let runs = drive_all(&routed, &vehicles, &style, args, progress);
 

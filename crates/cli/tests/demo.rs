@@ -401,6 +401,11 @@ fn one_route_and_one_vehicle_can_be_chosen_and_bad_names_are_errors() {
         stderr.contains("no route \"andorra-la-vella--ordino\" in data/routes.toml: it names andorra-la-vella--pas-de-la-casa"),
         "{stderr}"
     );
+    let stderr = failure(&["--time-step-s", "0"]);
+    assert!(
+        stderr.contains("invalid --time-step-s: time_step_s = 0: must be in (0, 2] s"),
+        "{stderr}"
+    );
     let stderr = failure(&["--vehicle", "vehicles/no-such-car.toml"]);
     assert!(
         stderr.contains("cannot read vehicle file vehicles/no-such-car.toml"),
