@@ -13,7 +13,7 @@ use rtdas_map::route_list::{parse_route_list, ResolvedRoute, RouteInput, RouteLi
 use rtdas_map::routing::{LatLon, Router};
 use rtdas_vehicle::Vehicle;
 
-use crate::horizon_source::{load_named_routes, LoadedMap, MapFiles, BUNDLED_ROUTES};
+use crate::horizon_source::{load_routes, MapData, MapFiles, RouteRequest, BUNDLED_ROUTES};
 use crate::load;
 
 /// A route list read from its file, with its named routes looked up.
@@ -38,7 +38,7 @@ pub fn read_route_list(path: &Path) -> Result<RouteListFile> {
             .named_routes
             .as_ref()
             .map_or_else(|| PathBuf::from(BUNDLED_ROUTES), |file| folder.join(file));
-        let named = load_named_routes(&named_path)?;
+        let named = load_routes(&named_path)?;
         list.resolve(&named, &named_path.display().to_string())
     } else {
         list.resolve(&[], "")
@@ -74,10 +74,11 @@ impl RouteListFile {
     pub fn build(&self, routes: &[usize]) -> Result<Vec<BatchRoute>> {
         let map = if self.uses_map(routes) {
             let in_folder = |path: &PathBuf| self.folder.join(path);
-            Some(LoadedMap::load(MapFiles::or_bundled(
-                self.list.osm.as_ref().map(in_folder),
-                self.list.dem.iter().map(in_folder).collect(),
-            ))?)
+            Some(MapData::load(&MapFiles {
+                routes: PathBuf::from(BUNDLED_ROUTES),
+                osm: self.list.osm.as_ref().map(in_folder),
+                dem: self.list.dem.iter().map(in_folder).collect(),
+            })?)
         } else {
             None
         };
@@ -91,14 +92,14 @@ impl RouteListFile {
                         let to_lat_lon = |(lat, lon): (f64, f64)| LatLon::new(lat, lon);
                         let vias: Vec<LatLon> =
                             positions.via_deg.iter().copied().map(to_lat_lon).collect();
-                        map.route(
-                            router,
-                            format!("route {:?}", route.name),
-                            to_lat_lon(positions.from_deg),
-                            to_lat_lon(positions.to_deg),
-                            &vias,
-                        )
-                        .map(|routed| routed.built.horizon)
+                        let request = RouteRequest {
+                            label: format!("route {:?}", route.name),
+                            from: to_lat_lon(positions.from_deg),
+                            to: to_lat_lon(positions.to_deg),
+                            vias,
+                        };
+                        map.route(router, &request)
+                            .map(|routed| routed.built.horizon)
                     }
                     (RouteInput::Horizon(file), _, _) => load::horizon(&self.folder.join(file)),
                     (RouteInput::Positions(_), _, _) => Err(anyhow::anyhow!(

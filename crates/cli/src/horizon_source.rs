@@ -43,6 +43,22 @@ pub fn parse_position(text: &str) -> Result<LatLon, String> {
     Ok(LatLon::new(lat, lon))
 }
 
+/// The files routes are built from: the routes file, the OpenStreetMap extract and the
+/// elevation tiles (the bundled Andorra data by default).
+#[derive(Debug, Args)]
+pub struct MapFiles {
+    /// Routes file (the named routes of --route).
+    #[arg(long, value_name = "FILE", default_value = BUNDLED_ROUTES)]
+    pub routes: PathBuf,
+    /// OpenStreetMap extract (PBF); the bundled Andorra extract by default.
+    #[arg(long, value_name = "FILE")]
+    pub osm: Option<PathBuf>,
+    /// SRTM elevation tile(s), .hgt or .hgt.zip, named like N42E001.hgt (repeat for more);
+    /// the bundled N42E001 tile by default.
+    #[arg(long, value_name = "FILE")]
+    pub dem: Vec<PathBuf>,
+}
+
 /// The route-building options shared by `route` and `plan`.
 #[derive(Debug, Args)]
 pub struct MapArgs {
@@ -50,15 +66,9 @@ pub struct MapArgs {
     /// bundled Andorra data unless --osm/--dem say otherwise.
     #[arg(long, value_name = "NAME", conflicts_with_all = ["from", "to", "via"])]
     pub route: Option<String>,
-    /// Routes file for --route.
-    #[arg(long, value_name = "FILE", default_value = BUNDLED_ROUTES)]
-    pub routes: PathBuf,
-    /// OpenStreetMap extract (PBF).
-    #[arg(long, value_name = "FILE")]
-    pub osm: Option<PathBuf>,
-    /// SRTM elevation tile(s), .hgt or .hgt.zip, named like N42E001.hgt (repeat for more).
-    #[arg(long, value_name = "FILE")]
-    pub dem: Vec<PathBuf>,
+    /// The data files.
+    #[command(flatten)]
+    pub files: MapFiles,
     /// Origin, LAT,LON in degrees.
     #[arg(long, value_name = "LAT,LON", value_parser = parse_position, allow_hyphen_values = true)]
     pub from: Option<LatLon>,
@@ -84,133 +94,150 @@ impl MapArgs {
     /// Whether any route option was given.
     pub fn is_given(&self) -> bool {
         self.route.is_some()
-            || self.osm.is_some()
+            || self.files.osm.is_some()
             || self.from.is_some()
             || self.to.is_some()
-            || !self.dem.is_empty()
+            || !self.files.dem.is_empty()
     }
 
     /// Builds the route's horizon.
     pub fn build(&self) -> Result<RoutedHorizon> {
-        let (label, from, to, vias) = match &self.route {
+        let request = match &self.route {
             Some(name) => {
-                let routes = load_named_routes(&self.routes)?;
-                let Some(named) = routes.iter().find(|route| &route.name == name) else {
-                    let names: Vec<&str> = routes.iter().map(|route| route.name.as_str()).collect();
-                    bail!(
-                        "no route {name:?} in {}: it names {}",
-                        self.routes.display(),
-                        names.join(", ")
-                    );
-                };
-                let vias = named
-                    .via_deg
-                    .iter()
-                    .map(|&(lat, lon)| LatLon::new(lat, lon))
-                    .collect();
-                let (from, to) = (
-                    LatLon::new(named.from_deg.0, named.from_deg.1),
-                    LatLon::new(named.to_deg.0, named.to_deg.1),
-                );
-                (format!("{name}: {}", named.description), from, to, vias)
+                let routes = load_routes(&self.files.routes)?;
+                RouteRequest::named(find_route(&routes, name, &self.files.routes)?)
             }
             None => match (self.from, self.to) {
-                (Some(from), Some(to)) => (format!("{from} to {to}"), from, to, self.via.clone()),
+                (Some(from), Some(to)) => RouteRequest {
+                    label: format!("{from} to {to}"),
+                    from,
+                    to,
+                    vias: self.via.clone(),
+                },
                 _ => {
                     bail!("give --route NAME, or --osm FILE --dem FILE --from LAT,LON --to LAT,LON")
                 }
             },
         };
-        let map = LoadedMap::load(MapFiles::or_bundled(self.osm.clone(), self.dem.clone()))?;
-        map.route(&Router::new(&map.network), label, from, to, &vias)
+        let map = MapData::load(&self.files)?;
+        map.route(&Router::new(&map.network), &request)
     }
 }
 
-/// Reads and validates a routes file (named routes).
-pub fn load_named_routes(path: &Path) -> Result<Vec<NamedRoute>> {
+/// What to route: a label for people, the origin, the destination and the points between.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RouteRequest {
+    /// What was asked for, for people.
+    pub label: String,
+    /// Origin.
+    pub from: LatLon,
+    /// Destination.
+    pub to: LatLon,
+    /// Points to pass on the way, in order.
+    pub vias: Vec<LatLon>,
+}
+
+impl RouteRequest {
+    /// The request of a named route: labelled `name: description`.
+    pub fn named(named: &NamedRoute) -> Self {
+        RouteRequest {
+            label: format!("{}: {}", named.name, named.description),
+            from: LatLon::new(named.from_deg.0, named.from_deg.1),
+            to: LatLon::new(named.to_deg.0, named.to_deg.1),
+            vias: named
+                .via_deg
+                .iter()
+                .map(|&(lat, lon)| LatLon::new(lat, lon))
+                .collect(),
+        }
+    }
+}
+
+/// Reads and validates a routes file.
+pub fn load_routes(path: &Path) -> Result<Vec<NamedRoute>> {
     let text = fs::read_to_string(path)
         .with_context(|| format!("cannot read routes file {}", path.display()))?;
     parse_routes(&text).with_context(|| format!("invalid routes file {}", path.display()))
 }
 
-/// The files a route is built from: an OpenStreetMap extract and SRTM tiles.
-#[derive(Debug, Clone)]
-pub struct MapFiles {
-    /// The OpenStreetMap extract (PBF).
-    pub osm: PathBuf,
-    /// The SRTM tiles.
-    pub dem: Vec<PathBuf>,
+/// The route called `name` in `routes` (read from `path`), or an error listing the names.
+pub fn find_route<'a>(routes: &'a [NamedRoute], name: &str, path: &Path) -> Result<&'a NamedRoute> {
+    routes
+        .iter()
+        .find(|route| route.name == name)
+        .with_context(|| {
+            let names: Vec<&str> = routes.iter().map(|route| route.name.as_str()).collect();
+            format!(
+                "no route {name:?} in {}: it names {}",
+                path.display(),
+                names.join(", ")
+            )
+        })
 }
 
-impl MapFiles {
-    /// These files, or the bundled extract and tile where none is given.
-    pub fn or_bundled(osm: Option<PathBuf>, dem: Vec<PathBuf>) -> Self {
-        MapFiles {
-            osm: osm.unwrap_or_else(|| PathBuf::from(BUNDLED_OSM)),
-            dem: if dem.is_empty() {
-                vec![PathBuf::from(BUNDLED_DEM)]
-            } else {
-                dem
-            },
-        }
-    }
-}
-
-/// A road network and elevation model read from their files, to route over.
-pub struct LoadedMap {
-    /// Where they came from.
-    pub files: MapFiles,
+/// A road network and an elevation model, with the files they came from (for errors).
+pub struct MapData {
     /// The imported road network.
     pub network: RoadNetwork,
-    /// The elevation model of the tiles.
+    /// The elevation tiles.
     pub elevation: ElevationModel,
+    /// The OpenStreetMap file.
+    pub osm_path: PathBuf,
+    /// The elevation files.
+    pub dem_paths: Vec<PathBuf>,
 }
 
-impl LoadedMap {
-    /// Reads and imports the extract, then reads the tiles.
-    pub fn load(files: MapFiles) -> Result<Self> {
-        let bytes = fs::read(&files.osm)
-            .with_context(|| format!("cannot read OpenStreetMap file {}", files.osm.display()))?;
+impl MapData {
+    /// Reads and imports the OpenStreetMap extract and the SRTM tiles (the bundled Andorra
+    /// data where none are given).
+    pub fn load(files: &MapFiles) -> Result<Self> {
+        let osm_path = files
+            .osm
+            .clone()
+            .unwrap_or_else(|| PathBuf::from(BUNDLED_OSM));
+        let dem_paths = if files.dem.is_empty() {
+            vec![PathBuf::from(BUNDLED_DEM)]
+        } else {
+            files.dem.clone()
+        };
+        let bytes = fs::read(&osm_path)
+            .with_context(|| format!("cannot read OpenStreetMap file {}", osm_path.display()))?;
         let network =
-            import_pbf(&bytes).with_context(|| format!("cannot import {}", files.osm.display()))?;
-        let elevation = load_dem(&files.dem)?;
-        Ok(LoadedMap {
-            files,
+            import_pbf(&bytes).with_context(|| format!("cannot import {}", osm_path.display()))?;
+        let elevation = load_dem(&dem_paths)?;
+        Ok(MapData {
             network,
             elevation,
+            osm_path,
+            dem_paths,
         })
     }
 
-    /// The route from `from` to `to` through `vias` with `router` (made over this map's
-    /// network) and its horizon; `label` says what was asked for.
-    pub fn route(
-        &self,
-        router: &Router,
-        label: String,
-        from: LatLon,
-        to: LatLon,
-        vias: &[LatLon],
-    ) -> Result<RoutedHorizon> {
+    /// Routes `request` with `router` (made over [`MapData::network`]) and builds the
+    /// route's horizon.
+    pub fn route(&self, router: &Router<'_>, request: &RouteRequest) -> Result<RoutedHorizon> {
+        let label = &request.label;
         let route = router
-            .route(from, to, vias)
-            .with_context(|| format!("no route in {} for {label}", self.files.osm.display()))?;
+            .route(request.from, request.to, &request.vias)
+            .with_context(|| format!("no route in {} for {label}", self.osm_path.display()))?;
         let built = build_route_horizon(&route, &self.elevation, &RouteHorizonConfig::default())
             .with_context(|| {
                 format!(
                     "cannot build the horizon of {label} (elevation from {})",
-                    list(&self.files.dem)
+                    list(&self.dem_paths)
                 )
             })?;
         let references = route.references().into_iter().map(str::to_owned).collect();
         Ok(RoutedHorizon {
-            label,
+            label: label.clone(),
             built,
             references,
         })
     }
 }
 
-fn list(paths: &[PathBuf]) -> String {
+/// Paths for people: `a, b, c`.
+pub fn list(paths: &[PathBuf]) -> String {
     paths
         .iter()
         .map(|path| path.display().to_string())

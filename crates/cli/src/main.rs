@@ -9,6 +9,8 @@ mod batch_summary;
 mod cli;
 mod cycle_command;
 mod dashboard_command;
+mod demo_command;
+mod demo_progress;
 mod geojson;
 mod horizon_source;
 mod load;
@@ -41,6 +43,7 @@ fn main() -> ExitCode {
         Command::Advise(args) => advise_command::run(&args),
         Command::Dashboard(args) => dashboard_command::run(&args),
         Command::Batch(args) => batch_command::run(&args),
+        Command::Demo(args) => demo_command::run(&args),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -5,6 +5,8 @@
 
 mod support;
 
+use std::path::PathBuf;
+
 use support::rtdas;
 
 fn json_of(args: &[&str]) -> serde_json::Value {
