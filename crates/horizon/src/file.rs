@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::HorizonError;
 use crate::file_error::key_path;
-use crate::horizon::Horizon;
+use crate::horizon::{functional_road_class_error, Horizon};
 use crate::point::{PointFeature, PointKind};
 use crate::segment::{RoadForm, Segment, SegmentFlags};
 use crate::units::{kmh_to_mps, mps_to_kmh};
@@ -67,10 +67,21 @@ enum PointRecord {
     SpeedBump { offset_m: f64 },
     JunctionTurn { offset_m: f64, turn_angle_deg: f64 },
     EndOfRoute { offset_m: f64 },
+    SideRoad {
+        offset_m: f64,
+        turn_angle_deg: f64,
+        /// Wider than the domain's `u8` so that an out-of-range class is reported with
+        /// its key, not as a type error of the point.
+        functional_road_class: i64,
+        #[serde(default, skip_serializing_if = "is_normal")]
+        road_form: RoadForm,
+    },
 }
 
 impl PointRecord {
-    fn into_domain(self) -> PointFeature {
+    /// The point of record `index` (side roads with a class beyond `u8` are refused here;
+    /// [`Horizon::new`] validates the rest).
+    fn into_domain(self, index: usize) -> Result<PointFeature, HorizonError> {
         let (offset_m, kind) = match self {
             PointRecord::Stop { offset_m } => (offset_m, PointKind::Stop),
             PointRecord::GiveWay { offset_m } => (offset_m, PointKind::GiveWay),
@@ -84,8 +95,23 @@ impl PointRecord {
                 turn_angle_deg,
             } => (offset_m, PointKind::JunctionTurn { turn_angle_deg }),
             PointRecord::EndOfRoute { offset_m } => (offset_m, PointKind::EndOfRoute),
+            PointRecord::SideRoad {
+                offset_m,
+                turn_angle_deg,
+                functional_road_class,
+                road_form,
+            } => (
+                offset_m,
+                PointKind::SideRoad {
+                    turn_angle_deg,
+                    functional_road_class: u8::try_from(functional_road_class).map_err(|_| {
+                        functional_road_class_error(index, functional_road_class)
+                    })?,
+                    road_form,
+                },
+            ),
         };
-        PointFeature { offset_m, kind }
+        Ok(PointFeature { offset_m, kind })
     }
 
     fn from_domain(point: &PointFeature) -> Self {
@@ -101,6 +127,16 @@ impl PointRecord {
                 turn_angle_deg,
             },
             PointKind::EndOfRoute => PointRecord::EndOfRoute { offset_m },
+            PointKind::SideRoad {
+                turn_angle_deg,
+                functional_road_class,
+                road_form,
+            } => PointRecord::SideRoad {
+                offset_m,
+                turn_angle_deg,
+                functional_road_class: i64::from(functional_road_class),
+                road_form,
+            },
         }
     }
 }
@@ -169,8 +205,9 @@ impl Horizon {
         let points = file
             .points
             .into_iter()
-            .map(PointRecord::into_domain)
-            .collect();
+            .enumerate()
+            .map(|(index, record)| record.into_domain(index))
+            .collect::<Result<Vec<_>, _>>()?;
         Horizon::new(segments, points)
     }
 

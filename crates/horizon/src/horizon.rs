@@ -1,7 +1,9 @@
 //! The validated horizon: contiguous segments plus point features sorted by offset.
 
 use crate::error::HorizonError;
-use crate::point::{PointFeature, PointKind};
+use crate::point::{
+    PointFeature, PointKind, MAX_FUNCTIONAL_ROAD_CLASS, MIN_FUNCTIONAL_ROAD_CLASS,
+};
 use crate::segment::{Segment, MAX_SLOPE_PERCENT};
 use crate::units;
 
@@ -153,7 +155,23 @@ fn validate_point(index: usize, point: &PointFeature, length_m: f64) -> Result<(
             format!("point lies outside the horizon [0, {length_m}] m"),
         ));
     }
-    if let PointKind::JunctionTurn { turn_angle_deg } = point.kind {
+    let turn_angle_deg = match point.kind {
+        PointKind::JunctionTurn { turn_angle_deg } => Some(turn_angle_deg),
+        PointKind::SideRoad {
+            turn_angle_deg,
+            functional_road_class,
+            ..
+        } => {
+            if !(MIN_FUNCTIONAL_ROAD_CLASS..=MAX_FUNCTIONAL_ROAD_CLASS)
+                .contains(&functional_road_class)
+            {
+                return Err(functional_road_class_error(index, functional_road_class));
+            }
+            Some(turn_angle_deg)
+        }
+        _ => None,
+    };
+    if let Some(turn_angle_deg) = turn_angle_deg {
         if !turn_angle_deg.is_finite() || turn_angle_deg <= -180.0 || turn_angle_deg > 180.0 {
             return Err(HorizonError::value(
                 format!("points[{index}].turn_angle_deg"),
@@ -163,6 +181,17 @@ fn validate_point(index: usize, point: &PointFeature, length_m: f64) -> Result<(
         }
     }
     Ok(())
+}
+
+/// The error of side road `index` with functional road class `value` out of range.
+pub(crate) fn functional_road_class_error(index: usize, value: impl ToString) -> HorizonError {
+    HorizonError::value(
+        format!("points[{index}].functional_road_class"),
+        value,
+        format!(
+            "functional road class must be {MIN_FUNCTIONAL_ROAD_CLASS} (most important) ..= {MAX_FUNCTIONAL_ROAD_CLASS}"
+        ),
+    )
 }
 
 #[cfg(test)]

@@ -21,5 +21,7 @@ pub use crate::file::{HORIZON_FORMAT_NAME, HORIZON_FORMAT_VERSION};
 pub use crate::file_error::{key_path, line_and_column, FileError};
 pub use crate::horizon::Horizon;
 pub use crate::path_horizon::PathHorizon;
-pub use crate::point::{PointFeature, PointKind};
+pub use crate::point::{
+    PointFeature, PointKind, MAX_FUNCTIONAL_ROAD_CLASS, MIN_FUNCTIONAL_ROAD_CLASS,
+};
 pub use crate::segment::{RoadForm, Segment, SegmentFlags, MAX_SLOPE_PERCENT};

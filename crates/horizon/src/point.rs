@@ -1,4 +1,12 @@
-//! Point features on the horizon: things at one offset that may demand a lower speed.
+//! Point features on the horizon: things at one offset that may demand a lower speed, and
+//! the side roads met at junctions (which do not).
+
+use crate::segment::RoadForm;
+
+/// Lowest (most important) functional road class of a side road (motorways).
+pub const MIN_FUNCTIONAL_ROAD_CLASS: u8 = 1;
+/// Highest (least important) functional road class of a side road (local and minor roads).
+pub const MAX_FUNCTIONAL_ROAD_CLASS: u8 = 6;
 
 /// What a point feature is.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -21,6 +29,20 @@ pub enum PointKind {
     },
     /// The end of the route (destination): the vehicle stops there.
     EndOfRoute,
+    /// A road leaving the junction here that the route does not take (an electronic
+    /// horizon's side branch). It demands no speed of its own: the planner ignores it; an
+    /// ADASIS v2 provider announces it as a STUB with a sub-path.
+    SideRoad {
+        /// Signed angle from the incoming direction into the side road, degrees: positive
+        /// to the left, negative to the right, in (-180, 180] (as for `JunctionTurn`).
+        turn_angle_deg: f64,
+        /// Functional road class, [`MIN_FUNCTIONAL_ROAD_CLASS`] (most important, motorways)
+        /// ..= [`MAX_FUNCTIONAL_ROAD_CLASS`] (local roads), as ADASIS v2's
+        /// FunctionalRoadClass without its unknown and not-available codes.
+        functional_road_class: u8,
+        /// Form of way of the side road.
+        road_form: RoadForm,
+    },
 }
 
 impl PointKind {
@@ -34,6 +56,7 @@ impl PointKind {
             PointKind::SpeedBump => "speed_bump",
             PointKind::JunctionTurn { .. } => "junction_turn",
             PointKind::EndOfRoute => "end_of_route",
+            PointKind::SideRoad { .. } => "side_road",
         }
     }
 }

@@ -13,6 +13,7 @@ const VALID: &str = r#"{"format": "rtdas-horizon", "version": 1,
   "points": [
     {"offset_m": 1200.0, "kind": "stop"},
     {"offset_m": 100.0, "kind": "junction_turn", "turn_angle_deg": -90.0},
+    {"offset_m": 100.0, "kind": "side_road", "turn_angle_deg": 80.5, "functional_road_class": 5, "road_form": "slip_road"},
     {"offset_m": 1290.0, "kind": "end_of_route"}
   ]}"#;
 
@@ -32,7 +33,15 @@ fn valid_file_loads_with_units_converted() {
             turn_angle_deg: -90.0
         }
     );
-    assert_eq!(horizon.points()[2].kind, PointKind::EndOfRoute);
+    assert_eq!(
+        horizon.points()[1].kind,
+        PointKind::SideRoad {
+            turn_angle_deg: 80.5,
+            functional_road_class: 5,
+            road_form: RoadForm::SlipRoad,
+        }
+    );
+    assert_eq!(horizon.points()[3].kind, PointKind::EndOfRoute);
 }
 
 #[test]
@@ -156,6 +165,41 @@ fn invalid_files_are_rejected_with_path_and_value() {
             "points[1].turn_angle_deg = 270: turn angle must be in (-180, 180]",
         ),
         (
+            r#""turn_angle_deg": 80.5"#,
+            r#""turn_angle_deg": -180.0"#,
+            "points[2].turn_angle_deg = -180: turn angle must be in (-180, 180]",
+        ),
+        (
+            r#""functional_road_class": 5"#,
+            r#""functional_road_class": 0"#,
+            "points[2].functional_road_class = 0: functional road class must be 1 (most important) ..= 6",
+        ),
+        (
+            r#""functional_road_class": 5"#,
+            r#""functional_road_class": -2"#,
+            "points[2].functional_road_class = -2: functional road class must be 1",
+        ),
+        (
+            r#""functional_road_class": 5"#,
+            r#""functional_road_class": 7"#,
+            "points[2].functional_road_class = 7: functional road class must be 1",
+        ),
+        (
+            r#""functional_road_class": 5"#,
+            r#""functional_road_class": 300"#,
+            "points[2].functional_road_class = 300: functional road class must be 1",
+        ),
+        (
+            r#", "functional_road_class": 5"#,
+            "",
+            "points[2]: missing field `functional_road_class`",
+        ),
+        (
+            r#""road_form": "slip_road""#,
+            r#""road_form": "ramp""#,
+            "points[2]: unknown variant `ramp`, expected one of `normal`",
+        ),
+        (
             r#""version": 1,"#,
             r#""version": 1, "author": "x","#,
             "author: unknown field `author`, expected one of `format`",
@@ -163,7 +207,7 @@ fn invalid_files_are_rejected_with_path_and_value() {
         (
             "\n  ]}",
             "\n  ]",
-            "file: EOF while parsing an object (line 13, column 3)",
+            "file: EOF while parsing an object (line 14, column 3)",
         ),
     ];
     let failures: Vec<String> = cases

@@ -315,6 +315,9 @@ fn feature_point(feature: &PointFeature, style: &DriverStyle) -> Option<Critical
             (CriticalKind::JunctionTurn, speed_mps, reason)
         }
         PointKind::EndOfRoute => (CriticalKind::EndOfRoute, 0.0, "end of route".to_owned()),
+        // A road the route does not take demands no speed of the vehicle passing it (the
+        // junction's own demand, if any, is the JunctionTurn or the sign at the node).
+        PointKind::SideRoad { .. } => return None,
     };
     Some(CriticalPoint {
         offset_m: feature.offset_m,

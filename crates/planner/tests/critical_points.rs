@@ -39,6 +39,22 @@ fn turn(offset_m: f64, turn_angle_deg: f64) -> PointFeature {
     at(offset_m, PointKind::JunctionTurn { turn_angle_deg })
 }
 
+fn side_road(
+    offset_m: f64,
+    turn_angle_deg: f64,
+    functional_road_class: u8,
+    road_form: RoadForm,
+) -> PointFeature {
+    at(
+        offset_m,
+        PointKind::SideRoad {
+            turn_angle_deg,
+            functional_road_class,
+            road_form,
+        },
+    )
+}
+
 /// An expected critical point: kind, offset m, speed m/s, reason.
 type Expected = (CriticalKind, f64, f64, &'static str);
 
@@ -376,6 +392,20 @@ fn point_features() {
                 (JunctionTurn, 800.0, kmh(10.0), "U-turn 180°: 10 km/h"),
                 (EndOfRoute, 1000.0, 0.0, "end of route"),
             ],
+        },
+        Case {
+            name: "side roads demand nothing; the turn at their node keeps its point",
+            style: style.clone(),
+            segments: town(),
+            points: vec![
+                side_road(100.0, 90.0, 6, RoadForm::Normal),
+                side_road(100.0, -90.0, 6, RoadForm::Service),
+                side_road(300.0, 179.0, 1, RoadForm::Motorway),
+                side_road(400.0, -5.0, 4, RoadForm::SlipRoad),
+                turn(400.0, 90.0),
+                side_road(500.0, 45.0, 5, RoadForm::Roundabout),
+            ],
+            expected: vec![(JunctionTurn, 400.0, kmh(20.0), "turn left 90°: 20 km/h")],
         },
         Case {
             name: "passable signals below the envelope",
