@@ -83,6 +83,25 @@ pub struct RoutePoint {
     /// junction; 1 = a dead end). Counts the undirected segments of car-drivable ways at the
     /// node, whatever their oneway.
     pub junction_degree: u32,
+    /// At a junction (`junction_degree` >= 3), the roads one may drive away on other than
+    /// the route's next segment and the way back: every segment of a drivable way leaving
+    /// this node in a direction its oneway allows (a oneway into the junction is none) to a
+    /// node other than the route's previous and next ones (overlapping ways are one road).
+    /// Empty elsewhere and at the route's first and last points.
+    pub side_roads: Vec<SideRoadEdge>,
+}
+
+/// A road leaving a route node that the route does not take: the first segment of it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SideRoadEdge {
+    /// The OSM id of the segment's far node.
+    pub toward_node_id: i64,
+    /// WGS84 latitude of the far node, in degrees.
+    pub toward_lat_deg: f64,
+    /// WGS84 longitude of the far node, in degrees.
+    pub toward_lon_deg: f64,
+    /// Attributes of its way, seen leaving the junction.
+    pub way: WayAttributes,
 }
 
 /// A point feature of an OSM node.
@@ -200,6 +219,13 @@ impl HighwayClass {
             HighwayClass::LivingStreet => 7,
             HighwayClass::Service => 8,
         }
+    }
+
+    /// Functional road class, 1 (motorways) ..= 6, as ADASIS v2's FunctionalRoadClass (1 =
+    /// most important): the [`HighwayClass::rank`] plus one, with everything below
+    /// tertiary (unclassified, residential, living street, service, road) in class 6.
+    pub fn functional_road_class(self) -> u8 {
+        (self.rank() + 1).min(rtdas_horizon::MAX_FUNCTIONAL_ROAD_CLASS)
     }
 }
 

@@ -61,6 +61,7 @@ fn route(positions: &[(f64, f64)], ways: &[WayAttributes]) -> Route {
             segment_length_m,
             feature: None,
             junction_degree: 2,
+            side_roads: Vec::new(),
         });
     }
     Route {

@@ -13,7 +13,8 @@
 //!
 //! Point features are the nodes' stop, give-way, signal, crossing and traffic-calming tags
 //! that apply to the direction of travel, junction turns where the route leaves one road for
-//! another at an angle, and the end of the route.
+//! another at an angle, the side roads of every junction (the roads the route does not take,
+//! with their angle, functional road class and form) and the end of the route.
 
 mod elevation_profile;
 mod geometry;
@@ -171,18 +172,7 @@ fn segment_of(
             .with_slope_percent(slope_percent)
             .with_curvature_per_m(curvature_per_m);
     };
-    let road_form = if way.roundabout {
-        RoadForm::Roundabout
-    } else if way.highway.is_link() {
-        RoadForm::SlipRoad
-    } else {
-        match way.highway {
-            HighwayClass::Motorway => RoadForm::Motorway,
-            HighwayClass::Trunk if way.oneway => RoadForm::DualCarriageway,
-            HighwayClass::Service => RoadForm::Service,
-            _ => RoadForm::Normal,
-        }
-    };
+    let road_form = road_form_of(way);
     Segment::straight(length_m)
         .with_slope_percent(slope_percent)
         .with_curvature_per_m(curvature_per_m)
@@ -193,6 +183,23 @@ fn segment_of(
             bridge: way.bridge,
             built_up_area: way.built_up_area,
         })
+}
+
+/// The form of way of an OSM way: roundabout, slip road (`*_link`), motorway, dual
+/// carriageway (a oneway trunk: one carriageway of a divided road), service, else normal.
+pub(super) fn road_form_of(way: &WayAttributes) -> RoadForm {
+    if way.roundabout {
+        RoadForm::Roundabout
+    } else if way.highway.is_link() {
+        RoadForm::SlipRoad
+    } else {
+        match way.highway {
+            HighwayClass::Motorway => RoadForm::Motorway,
+            HighwayClass::Trunk if way.oneway => RoadForm::DualCarriageway,
+            HighwayClass::Service => RoadForm::Service,
+            _ => RoadForm::Normal,
+        }
+    }
 }
 
 /// Gives short runs of segments without an explicit limit the explicit limit that holds on

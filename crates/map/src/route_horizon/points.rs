@@ -1,9 +1,10 @@
-//! Point features of a route's horizon: node tags, junction turns, the end of the route.
+//! Point features of a route's horizon: node tags, junction turns, side roads, the end of
+//! the route.
 
 use rtdas_horizon::{PointFeature, PointKind};
 
 use super::geometry::{point_offsets_m, wrap_deg, Sample};
-use super::RouteHorizonConfig;
+use super::{road_form_of, RouteHorizonConfig};
 use crate::route::{NodeFeature, Route, WayAttributes};
 
 /// Whether two ways are the same road (the same `ref` and name, at least one of them set):
@@ -36,20 +37,68 @@ fn position_at(route: &Route, offsets_m: &[f64], route_offset_m: f64) -> (f64, f
     }
 }
 
+/// The azimuth of arrival at route point `index` from `window_m` before it, degrees
+/// clockwise from north.
+fn heading_in_deg(route: &Route, offsets_m: &[f64], index: usize, window_m: f64) -> f64 {
+    let node = &route.points[index];
+    let (before_lat, before_lon) = position_at(route, offsets_m, offsets_m[index] - window_m);
+    let (_, heading_in, _) = azimuths_deg(before_lat, before_lon, node.lat_deg, node.lon_deg);
+    heading_in
+}
+
+/// (azimuth at the first point, azimuth at the second, distance m) of the geodesic between
+/// two WGS84 positions.
+fn azimuths_deg(from_lat: f64, from_lon: f64, to_lat: f64, to_lon: f64) -> (f64, f64, f64) {
+    use geographiclib_rs::{Geodesic, InverseGeodesic};
+    let (_, azimuth_from, azimuth_to, distance_m): (f64, f64, f64, f64) =
+        Geodesic::wgs84().inverse(from_lat, from_lon, to_lat, to_lon);
+    (azimuth_from, azimuth_to, distance_m)
+}
+
+/// The signed turn from `heading_in_deg` to `heading_out_deg` (azimuths), degrees, positive
+/// to the left, in (-180, 180].
+fn left_turn_deg(heading_in_deg: f64, heading_out_deg: f64) -> f64 {
+    // Azimuths grow clockwise: a left turn lowers them.
+    wrap_deg(heading_in_deg - heading_out_deg)
+}
+
 /// Turn angle at route point `index`, degrees, positive to the left: the change of heading
 /// from `window_m` before the node to `window_m` after it.
 fn turn_angle_deg(route: &Route, offsets_m: &[f64], index: usize, window_m: f64) -> f64 {
-    use geographiclib_rs::{Geodesic, InverseGeodesic};
     let node = &route.points[index];
-    let (before_lat, before_lon) = position_at(route, offsets_m, offsets_m[index] - window_m);
     let (after_lat, after_lon) = position_at(route, offsets_m, offsets_m[index] + window_m);
-    let geodesic = Geodesic::wgs84();
-    let (_, heading_in, _): (f64, f64, f64) =
-        geodesic.inverse(before_lat, before_lon, node.lat_deg, node.lon_deg);
-    let (heading_out, _, _): (f64, f64, f64) =
-        geodesic.inverse(node.lat_deg, node.lon_deg, after_lat, after_lon);
-    // Azimuths grow clockwise: a left turn lowers them.
-    -wrap_deg(heading_out - heading_in)
+    let (heading_out, _, _) = azimuths_deg(node.lat_deg, node.lon_deg, after_lat, after_lon);
+    left_turn_deg(
+        heading_in_deg(route, offsets_m, index, window_m),
+        heading_out,
+    )
+}
+
+/// The side roads of route point `index` (a junction), each as a [`PointKind::SideRoad`]:
+/// the angle from the arrival heading (over `window_m` before the node) to the side road's
+/// first segment, its functional road class and form.
+fn side_roads(route: &Route, offsets_m: &[f64], index: usize, window_m: f64) -> Vec<PointKind> {
+    let node = &route.points[index];
+    if node.side_roads.is_empty() {
+        return Vec::new();
+    }
+    let heading_in = heading_in_deg(route, offsets_m, index, window_m);
+    node.side_roads
+        .iter()
+        .map(|side| {
+            let (heading_out, _, _) = azimuths_deg(
+                node.lat_deg,
+                node.lon_deg,
+                side.toward_lat_deg,
+                side.toward_lon_deg,
+            );
+            PointKind::SideRoad {
+                turn_angle_deg: left_turn_deg(heading_in, heading_out),
+                functional_road_class: side.way.highway.functional_road_class(),
+                road_form: road_form_of(&side.way),
+            }
+        })
+        .collect()
 }
 
 /// The point features inside the horizon, by offset, ending with the end of the route.
@@ -77,6 +126,11 @@ pub(super) fn point_features(
                 NodeFeature::TrafficCalming => PointKind::SpeedBump,
             };
             features.push(PointFeature { offset_m, kind });
+        }
+        if point.junction_degree >= 3 {
+            for kind in side_roads(route, &offsets_m, index, config.junction_turn_window_m) {
+                features.push(PointFeature { offset_m, kind });
+            }
         }
         let incoming = index
             .checked_sub(1)

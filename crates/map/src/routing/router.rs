@@ -6,7 +6,7 @@ use super::snap::{SegmentIndex, Snap};
 use super::speed::routing_speed_kmh;
 use super::{features::route_features, MAX_SNAP_DISTANCE_M};
 use crate::osm::{Oneway, RoadNetwork};
-use crate::route::{Route, RoutePoint, WayAttributes};
+use crate::route::{Route, RoutePoint, SideRoadEdge, WayAttributes};
 
 /// Routes over one network: holds its segment R-tree and the edges' travel times.
 #[derive(Debug)]
@@ -184,26 +184,7 @@ impl<'a> Router<'a> {
             let directed = network.all_edges()[edge as usize];
             let segment = network.segments()[directed.segment as usize];
             let tail = edge_tail(network, edge);
-            let forward = segment.a == tail;
-            let record = &network.ways()[segment.way as usize];
-            let limit = if forward {
-                &record.forward
-            } else {
-                &record.backward
-            };
-            let way = WayAttributes {
-                way_id: record.way_id,
-                highway: record.highway,
-                maxspeed_kmh: limit.speed_kmh,
-                maxspeed_source: limit.source.clone(),
-                roundabout: record.roundabout,
-                oneway: record.oneway != Oneway::No,
-                bridge: record.bridge,
-                tunnel: record.tunnel,
-                built_up_area: limit.built_up_area,
-                name: record.name.clone(),
-                reference: record.reference.clone(),
-            };
+            let way = way_attributes(network, directed.segment, tail);
             nodes.push(tail);
             points.push(self.point(tail, Some(way), segment.length_m));
         }
@@ -211,6 +192,14 @@ impl<'a> Router<'a> {
             let head = network.all_edges()[last as usize].head;
             nodes.push(head);
             points.push(self.point(head, None, 0.0));
+        }
+        for (index, point) in points.iter_mut().enumerate() {
+            // Interior points only: the first and last have no way behind or ahead.
+            if index == 0 || index + 1 >= nodes.len() || point.junction_degree < 3 {
+                continue;
+            }
+            point.side_roads =
+                side_roads(network, nodes[index], nodes[index - 1], nodes[index + 1]);
         }
         let features = route_features(network, edges, &nodes, &points);
         for (point, feature) in points.iter_mut().zip(features) {
@@ -241,6 +230,51 @@ impl<'a> Router<'a> {
             segment_length_m,
             feature: None,
             junction_degree: self.network.junction_degree(node),
+            side_roads: Vec::new(),
         }
     }
+}
+
+/// The attributes of the way of `segment`, driven away from its end `from`.
+fn way_attributes(network: &RoadNetwork, segment: u32, from: u32) -> WayAttributes {
+    let segment = network.segments()[segment as usize];
+    let forward = segment.a == from;
+    let record = &network.ways()[segment.way as usize];
+    let limit = if forward {
+        &record.forward
+    } else {
+        &record.backward
+    };
+    WayAttributes {
+        way_id: record.way_id,
+        highway: record.highway,
+        maxspeed_kmh: limit.speed_kmh,
+        maxspeed_source: limit.source.clone(),
+        roundabout: record.roundabout,
+        oneway: record.oneway != Oneway::No,
+        bridge: record.bridge,
+        tunnel: record.tunnel,
+        built_up_area: limit.built_up_area,
+        name: record.name.clone(),
+        reference: record.reference.clone(),
+    }
+}
+
+/// The roads leaving `node` other than those to the nodes `behind` (the way back) and `ahead`
+/// (the route's next segment, and any way overlapping it), in the network's edge order.
+fn side_roads(network: &RoadNetwork, node: u32, behind: u32, ahead: u32) -> Vec<SideRoadEdge> {
+    network
+        .out_edges(node)
+        .iter()
+        .filter(|edge| edge.head != behind && edge.head != ahead)
+        .map(|edge| {
+            let (toward_lat_deg, toward_lon_deg) = network.node_lat_lon_deg(edge.head);
+            SideRoadEdge {
+                toward_node_id: network.node_id(edge.head),
+                toward_lat_deg,
+                toward_lon_deg,
+                way: way_attributes(network, edge.segment, node),
+            }
+        })
+        .collect()
 }
