@@ -69,8 +69,8 @@ pub use crate::profile_long::ProfileLong;
 pub use crate::profile_short::ProfileShort;
 pub use crate::profile_type::{ProfileLongType, ProfileShortType};
 pub use crate::provider::{
-    CanIds, PlannedCounts, Provider, ProviderConfig, ProviderError, ProviderStats, TimedFrame,
-    VehicleState,
+    CanIds, PlannedCounts, Provider, ProviderConfig, ProviderError, ProviderStats, SideRoads,
+    TimedFrame, VehicleState,
 };
 pub use crate::reconstruct::{
     Diagnostics, Reconstructor, ReconstructorConfig, Unavailable, VehiclePosition,

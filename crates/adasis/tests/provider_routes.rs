@@ -36,6 +36,14 @@ fn messages_per_km_on_the_bundled_routes() {
             let counts = Provider::new(&horizon, config)
                 .expect(&name)
                 .planned_counts();
+            // Every side road of the horizon is a STUB, each with a sub-path of its own.
+            let side_roads = horizon
+                .points()
+                .iter()
+                .filter(|point| point.kind.name() == "side_road")
+                .count();
+            assert_eq!(counts.side_road, side_roads, "{name}");
+
             if deadband == 0 {
                 // One or two spots per message; a spot at each change and at the repeats.
                 assert!(
@@ -55,7 +63,7 @@ fn messages_per_km_on_the_bundled_routes() {
                 );
             }
             println!(
-                "{name} ({km:.1} km, {} segments; curvature code changes {:.0}/km, slope {:.0}/km), deadband {deadband}: per km {:.1} messages: SEGMENT {:.1}, speed sign {:.1}, curvature {:.1}, slope {:.1}, STUB {:.2}, point {:.1}",
+                "{name} ({km:.1} km, {} segments; curvature code changes {:.0}/km, slope {:.0}/km), deadband {deadband}: per km {:.1} messages: SEGMENT {:.1}, speed sign {:.1}, curvature {:.1}, slope {:.1}, STUB {:.2} (continuation) + {:.2} (side roads: {} in all, {} without a sub-path), point {:.1}",
                 segments.len(),
                 curvature_changes as f64 / km,
                 slope_changes as f64 / km,
@@ -65,6 +73,9 @@ fn messages_per_km_on_the_bundled_routes() {
                 counts.curvature as f64 / km,
                 counts.slope as f64 / km,
                 counts.stub as f64 / km,
+                counts.side_road as f64 / km,
+                counts.side_road,
+                counts.side_road_without_path,
                 counts.point as f64 / km,
             );
         }

@@ -9,7 +9,7 @@ use rtdas_adasis::candump::{parse_log, write_log};
 use rtdas_adasis::{
     ByteOrder, CanIds, LoggedFrame, Provider, ProviderConfig, Reconstructor, ReconstructorConfig,
 };
-use rtdas_horizon::Horizon;
+use rtdas_horizon::{Horizon, PointKind};
 
 use support::{compare, drive, route_horizons, Comparison};
 
@@ -22,6 +22,8 @@ struct Outcome {
     unavailable: usize,
     frames: usize,
     frames_per_km: f64,
+    paths_created: u64,
+    paths_removed: u64,
 }
 
 /// Drives `horizon` at 20 m/s, through candump text, and compares every 5 s of driving.
@@ -98,8 +100,28 @@ fn round_trip(name: &str, horizon: &Horizon, order: ByteOrder, can_ids: CanIds) 
         diagnostics.retransmissions_filled + diagnostics.retransmissions_corrected,
         0
     );
+    // Side paths: one created per side road with a sub-path (plus the main path), each
+    // pruned once the horizon start has passed its node (all but those of the last 80 m,
+    // where the drive ends). Not one was created twice (recycling of indices included).
+    let counts = provider.planned_counts();
+    let with_path = (counts.side_road - counts.side_road_without_path) as u64;
+    assert_eq!(diagnostics.paths_created, 1 + with_path, "{name}");
+    let near_end = horizon
+        .points()
+        .iter()
+        .filter(|point| {
+            matches!(point.kind, PointKind::SideRoad { .. }) && point.offset_m > length_m - 80.0
+        })
+        .count() as u64;
+    assert!(
+        diagnostics.paths_removed <= with_path && diagnostics.paths_removed + near_end >= with_path,
+        "{name}: {} of {with_path} side paths removed",
+        diagnostics.paths_removed
+    );
     let stats = provider.stats();
     Outcome {
+        paths_created: diagnostics.paths_created,
+        paths_removed: diagnostics.paths_removed,
         comparison,
         checks,
         unavailable,
@@ -130,12 +152,14 @@ fn bundled_routes_round_trip_through_candump() {
         for (order, can_ids) in used {
             let outcome = round_trip(name, horizon, order, can_ids);
             println!(
-                "{name} {order:?} {can_ids:?}: {:.1} km, {} checks ({} unavailable at start), {} frames, {:.1} new data frames/km, worst {:?}",
+                "{name} {order:?} {can_ids:?}: {:.1} km, {} checks ({} unavailable at start), {} frames, {:.1} new data frames/km, paths created {} removed {}, worst {:?}",
                 horizon.length_m() / 1000.0,
                 outcome.checks,
                 outcome.unavailable,
                 outcome.frames,
                 outcome.frames_per_km,
+                outcome.paths_created,
+                outcome.paths_removed,
                 outcome.comparison
             );
             assert!(outcome.checks as f64 >= horizon.length_m() / 20.0 / 5.0 - 2.0);
@@ -149,4 +173,5 @@ fn bundled_routes_round_trip_through_candump() {
     );
     assert!(total.curvature_error_half_steps <= 1.0 + 1e-9);
     assert!(total.point_offset_error_m <= 1.0);
+    assert!(total.side_roads > 0, "side roads compared");
 }

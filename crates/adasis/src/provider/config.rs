@@ -80,6 +80,23 @@ pub enum SlopeProfile {
     Linear,
 }
 
+/// Whether the provider announces the side roads of junctions (the horizon's
+/// [`rtdas_horizon::PointKind::SideRoad`] points). In a TOML file:
+/// `side_roads = "announce"` (the default) or `side_roads = "none"`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SideRoads {
+    /// Each side road is a STUB with a sub-path of its own (SubPathIdx 9..=63, recycled
+    /// once the vehicle has passed the node), off the calculated route, with its share of
+    /// the node's probability, turn angle, functional road class and form of way; the node's
+    /// continuation STUB (SubPathIdx 6) and its side STUBs form one set, the last with
+    /// LastStubAtOffset (`docs/adasis.md` §5).
+    #[default]
+    Announce,
+    /// Side roads are not sent: a STUB only where the route turns (SubPathIdx 6).
+    None,
+}
+
 /// Retransmission: a carousel that re-sends, with the Retr flag, every message the vehicle
 /// has not passed yet (starting with the messages in force at the vehicle), a few per cycle,
 /// over and over, so that a receiver that lost frames or joined late recovers.
@@ -148,6 +165,8 @@ pub struct ProviderConfig {
     pub traffic_signs: TrafficSignCodes,
     /// SEGMENT EffectiveSpeedLimit code table.
     pub speed_limit_classes: SpeedLimitClasses,
+    /// Side roads of junctions: announced as sub-paths, or not sent.
+    pub side_roads: SideRoads,
 }
 
 impl Default for ProviderConfig {
@@ -170,6 +189,7 @@ impl Default for ProviderConfig {
             country_code: 20,
             traffic_signs: TrafficSignCodes::default(),
             speed_limit_classes: SpeedLimitClasses::default(),
+            side_roads: SideRoads::default(),
         }
     }
 }

@@ -13,6 +13,7 @@
 
 mod config;
 mod error;
+mod junctions;
 pub mod mapping;
 mod plan;
 
@@ -26,10 +27,10 @@ use crate::layout_a::LAYOUT_A;
 use crate::message::Message;
 use crate::message_type::MessageType;
 use crate::meta_data::MetaData;
-use crate::path_codes::PositionPath;
+use crate::path_codes::{PositionPath, SubPath};
 use crate::position::Position;
 
-pub use self::config::{CanIds, ProviderConfig, RetransmissionConfig, SlopeProfile};
+pub use self::config::{CanIds, ProviderConfig, RetransmissionConfig, SideRoads, SlopeProfile};
 pub use self::error::ProviderError;
 use self::mapping::{wire_offset_m, MAIN_PATH_IDX};
 use self::plan::{Kind, Planned};
@@ -82,8 +83,13 @@ pub struct PlannedCounts {
     pub curvature: usize,
     /// PROFILE SHORT slope messages (one or two spots each).
     pub slope: usize,
-    /// STUB messages (junction turns).
+    /// STUB messages of the main path's continuation at junctions (SubPathIdx 6).
     pub stub: usize,
+    /// STUB messages of side roads (sub-paths).
+    pub side_road: usize,
+    /// Of those, side roads sent without a sub-path (SubPathIdx 5): every index 9..=63 was
+    /// still in use (0 on the bundled routes).
+    pub side_road_without_path: usize,
     /// PROFILE LONG point features.
     pub point: usize,
 }
@@ -91,7 +97,13 @@ pub struct PlannedCounts {
 impl PlannedCounts {
     /// All messages.
     pub fn total(&self) -> usize {
-        self.segment + self.speed_sign + self.curvature + self.slope + self.stub + self.point
+        self.segment
+            + self.speed_sign
+            + self.curvature
+            + self.slope
+            + self.stub
+            + self.side_road
+            + self.point
     }
 }
 
@@ -230,9 +242,15 @@ impl Provider {
                 Kind::Curvature => &mut counts.curvature,
                 Kind::Slope => &mut counts.slope,
                 Kind::Stub => &mut counts.stub,
+                Kind::SideRoad => &mut counts.side_road,
                 Kind::Point => &mut counts.point,
             };
             *slot += 1;
+            if let Message::Stub(stub) = prepared.planned.message {
+                if stub.sub_path_idx == SubPath::Undescribed {
+                    counts.side_road_without_path += 1;
+                }
+            }
         }
         counts
     }

@@ -6,19 +6,17 @@ use rtdas_horizon::{Horizon, PointKind, Segment as HorizonSegment};
 use crate::codes::{EffectiveSpeedLimitType, TriState};
 use crate::curvature;
 use crate::message::Message;
-use crate::path_codes::SubPath;
 use crate::profile_long::ProfileLong;
 use crate::profile_short::ProfileShort;
 use crate::profile_type::{ProfileLongType, ProfileShortType};
 use crate::provider::config::{ProviderConfig, SlopeProfile};
 use crate::provider::error::ProviderError;
+use crate::provider::junctions::junction_stubs;
 use crate::provider::mapping::{
-    form_of_way, speed_in_units, traffic_sign_value, tri_state, wire_offset_m, wire_turn_angle_deg,
-    MAIN_PATH_IDX,
+    form_of_way, speed_in_units, traffic_sign_value, tri_state, wire_offset_m, MAIN_PATH_IDX,
 };
 use crate::segment::Segment;
 use crate::slope;
-use crate::stub::Stub;
 
 /// Largest Distance1 of a PROFILE SHORT, m (1023 is not available).
 const MAX_DISTANCE1_M: i64 = 1022;
@@ -35,8 +33,10 @@ pub(crate) enum Kind {
     Curvature,
     /// PROFILE SHORT slope (governing).
     Slope,
-    /// STUB of a junction turn.
+    /// STUB of the main path's continuation at a junction (SubPathIdx 6).
     Stub,
+    /// STUB of a side road (a sub-path, or SubPathIdx 5 when none is free).
+    SideRoad,
     /// PROFILE LONG point feature.
     Point,
 }
@@ -53,7 +53,8 @@ impl Kind {
             Kind::SpeedSign => 1,
             Kind::Curvature => 2,
             Kind::Slope => 3,
-            Kind::Stub => 4,
+            // A node's STUBs keep their order (the stable sort): continuation first.
+            Kind::Stub | Kind::SideRoad => 4,
             Kind::Point => 5,
         }
     }
@@ -71,7 +72,7 @@ pub(crate) struct Planned {
 }
 
 /// Integer metres of a route offset.
-fn metres(offset_m: f64) -> i64 {
+pub(crate) fn metres(offset_m: f64) -> i64 {
     offset_m.round() as i64
 }
 
@@ -224,33 +225,6 @@ fn segment_message(
     }
 }
 
-/// The STUB of a junction turn: SubPathIdx 6 (the continuation of the main path at this
-/// node), on the route, certain, with the turn angle.
-fn junction_stub(offset_m: i64, turn_angle_deg: f64) -> Planned {
-    Planned {
-        offset_m,
-        kind: Kind::Stub,
-        message: Message::Stub(Stub {
-            offset_m: Some(wire_offset_m(offset_m)),
-            cyc_cnt: 0,
-            path_idx: MAIN_PATH_IDX,
-            sub_path_idx: SubPath::ParentContinuation,
-            retr: false,
-            update: false,
-            relative_probability_percent: Some(100.0),
-            functional_road_class: Some(0),
-            part_of_calculated_route: Some(TriState::Yes),
-            complex_intersection: Some(TriState::Unknown),
-            form_of_way: None,
-            turn_angle_deg: Some(wire_turn_angle_deg(turn_angle_deg)),
-            last_stub_at_offset: true,
-            right_of_way: 0,
-            num_lanes_opposite_dir: 0,
-            num_lanes_driving_dir: 0,
-        }),
-    }
-}
-
 /// Every message of a route horizon, sorted by offset (then attributes before profiles
 /// before points).
 pub(crate) fn plan(
@@ -323,13 +297,12 @@ pub(crate) fn plan(
         SlopeProfile::Linear => ProfileShortType::SlopeLinear,
     };
     profile_messages(&slope_spots, max_pair_m, slope_type, Kind::Slope, &mut plan);
+    plan.extend(junction_stubs(horizon, config));
     for point in horizon.points() {
         let offset_m = metres(point.offset_m);
         let code = match point.kind {
-            PointKind::JunctionTurn { turn_angle_deg } => {
-                plan.push(junction_stub(offset_m, turn_angle_deg));
-                continue;
-            }
+            // STUBs (above).
+            PointKind::JunctionTurn { .. } | PointKind::SideRoad { .. } => continue,
             PointKind::Stop => signs.stop,
             PointKind::GiveWay => signs.give_way,
             PointKind::TrafficSignals => signs.traffic_signals,

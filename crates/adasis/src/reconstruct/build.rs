@@ -1,8 +1,12 @@
 //! Building the [`PathHorizon`] of the most probable path ahead from the path tree
 //! (spec §5.10): follow the on-route or most probable branch at every node ahead, cut at
-//! what is known and at the first possible hole, re-base to the horizon start.
+//! what is known and at the first possible hole, re-base to the horizon start. The
+//! branches not taken at a node become the horizon's side roads.
 
-use rtdas_horizon::{Horizon, PathHorizon, PointFeature, PointKind, Segment};
+use rtdas_horizon::{
+    Horizon, PathHorizon, PointFeature, PointKind, Segment, MAX_FUNCTIONAL_ROAD_CLASS,
+    MIN_FUNCTIONAL_ROAD_CLASS,
+};
 
 use crate::path_codes::SubPath;
 use crate::provider::mapping::{speed_mps, SpeedLimitClass, TrafficSignCodes};
@@ -73,7 +77,7 @@ fn usable_start(
 /// The branches of the node at `offset_m` on `path` (entries `range`).
 fn node_choice(
     reconstructor: &Reconstructor,
-    branches: &[((i64, u8), Branch)],
+    branches: &[((i64, u16), Branch)],
 ) -> (Option<(u8, Branch)>, Option<Branch>) {
     let continuation = branches
         .iter()
@@ -119,15 +123,44 @@ impl LessPreferred for Option<(u8, Branch)> {
     }
 }
 
+/// Appends the side roads of a node: every branch but the `taken` one that says where it
+/// goes and how important it is (a turn angle and a functional road class 1..=6).
+fn side_roads(
+    node_m: i64,
+    branches: &[((i64, u16), Branch)],
+    taken: SubPath,
+    out: &mut Vec<(i64, PointKind)>,
+) {
+    for (_, branch) in branches {
+        if branch.sub_path == taken {
+            continue;
+        }
+        let class = branch.functional_road_class.filter(|class| {
+            (MIN_FUNCTIONAL_ROAD_CLASS..=MAX_FUNCTIONAL_ROAD_CLASS).contains(class)
+        });
+        if let (Some(turn_angle_deg), Some(functional_road_class)) = (branch.turn_angle_deg, class)
+        {
+            out.push((
+                node_m,
+                PointKind::SideRoad {
+                    turn_angle_deg,
+                    functional_road_class,
+                    road_form: branch.road_form,
+                },
+            ));
+        }
+    }
+}
+
 /// Walks the most probable way from `path_idx` at `start_m` to where knowledge ends (or
-/// `limit_m`); returns the pieces and the junction turns.
+/// `limit_m`); returns the pieces and the nodes' features (junction turns, side roads).
 fn walk(
     reconstructor: &Reconstructor,
     path_idx: u8,
     start_m: i64,
     vehicle_m: i64,
     limit_m: i64,
-) -> (Vec<Piece>, Vec<(i64, f64)>) {
+) -> (Vec<Piece>, Vec<(i64, PointKind)>) {
     let mut pieces = Vec::new();
     let mut turns = Vec::new();
     let (mut current, mut from_m) = (path_idx, start_m);
@@ -154,18 +187,23 @@ fn walk(
                 } else {
                     node_choice(reconstructor, &entries[index..node_end])
                 };
+            let node = &entries[index..node_end];
             match child {
                 Some((child, branch)) => {
-                    if let Some(angle_deg) = branch.turn_angle_deg {
-                        turns.push((node_m, angle_deg));
+                    if let Some(turn_angle_deg) = branch.turn_angle_deg {
+                        turns.push((node_m, PointKind::JunctionTurn { turn_angle_deg }));
                     }
+                    side_roads(node_m, node, branch.sub_path, &mut turns);
                     switched = Some((child, node_m));
                     break;
                 }
                 None => {
-                    if let Some(angle_deg) = continuation.and_then(|branch| branch.turn_angle_deg) {
-                        turns.push((node_m, angle_deg));
+                    if let Some(turn_angle_deg) =
+                        continuation.and_then(|branch| branch.turn_angle_deg)
+                    {
+                        turns.push((node_m, PointKind::JunctionTurn { turn_angle_deg }));
                     }
+                    side_roads(node_m, node, SubPath::ParentContinuation, &mut turns);
                 }
             }
             index = node_end;
@@ -368,11 +406,11 @@ pub(crate) fn build(
             break;
         }
     }
-    for &(offset_m, turn_angle_deg) in &turns {
+    for &(offset_m, kind) in &turns {
         if offset_m >= start_m && offset_m <= end_m {
             points.push(PointFeature {
                 offset_m: (offset_m - start_m) as f64,
-                kind: PointKind::JunctionTurn { turn_angle_deg },
+                kind,
             });
         }
     }

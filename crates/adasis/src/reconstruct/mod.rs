@@ -28,7 +28,7 @@ use crate::layout_a::LAYOUT_A;
 use crate::message::Message;
 use crate::path_codes::{PositionPath, SubPath};
 use crate::position::Position;
-use crate::provider::mapping::{turn_angle_left_deg, unwrap_nearest_m, unwrap_offset_m};
+use crate::provider::mapping::{road_form, turn_angle_left_deg, unwrap_nearest_m, unwrap_offset_m};
 use crate::stub::Stub;
 
 pub use self::config::{Interpolation, ReconstructorConfig, SpeedLimitCarrier};
@@ -38,7 +38,7 @@ use self::content::{
 use self::counter::{Arrival, CounterState};
 pub use self::diagnostics::{DecodeErrors, Diagnostics, PerType};
 use self::loss::{Carriage, HoleChange, LossTracker};
-use self::path_tree::{Branch, PathTree};
+use self::path_tree::{branch_key, Branch, PathTree};
 use self::track::Upsert;
 pub use self::unavailable::Unavailable;
 
@@ -473,10 +473,12 @@ impl Reconstructor {
             return PushOutcome::Ignored;
         }
         if let SubPath::Path(child) = stub.sub_path_idx {
+            let existed = self.tree.get(child).is_some();
+            // `link` creates the child (or, for a reused index, drops it and creates it anew).
             let dropped = self.tree.link(stub.path_idx, offset_m, child);
             self.diagnostics.paths_removed += dropped as u64;
-            if let Some((child_path, created)) = self.tree.get_or_create(child) {
-                if created {
+            if let Some((child_path, _)) = self.tree.get_or_create(child) {
+                if !existed || dropped > 0 {
                     self.diagnostics.paths_created += 1;
                 }
                 child_path.extend_to(offset_m);
@@ -490,10 +492,12 @@ impl Reconstructor {
             probability_percent: stub.relative_probability_percent,
             on_route: stub.part_of_calculated_route,
             turn_angle_deg: stub.turn_angle_deg.map(turn_angle_left_deg),
+            functional_road_class: stub.functional_road_class,
+            road_form: road_form(stub.form_of_way),
         };
-        let code = stub.sub_path_idx.code() as u8;
+        let key = branch_key(stub.sub_path_idx, stub.turn_angle_deg);
         let upsert = match self.tree.get_or_create(stub.path_idx) {
-            Some((path, _)) => path.branches.upsert((offset_m, code), branch),
+            Some((path, _)) => path.branches.upsert((offset_m, key), branch),
             None => return PushOutcome::Ignored,
         };
         self.count_upsert(upsert, carriage);

@@ -5,6 +5,7 @@ use rtdas_horizon::{RoadForm, SegmentFlags};
 
 use crate::codes::TriState;
 use crate::path_codes::SubPath;
+use crate::provider::mapping::TURN_ANGLE_STEP_DEG;
 use crate::reconstruct::track::Track;
 
 /// Number of path indices (6 bits).
@@ -42,6 +43,10 @@ pub(crate) struct Branch {
     pub(crate) on_route: Option<TriState>,
     /// Turn angle, degrees, rtdas's sense (left positive, (-180, 180]).
     pub(crate) turn_angle_deg: Option<f64>,
+    /// Functional road class of the branch (0 unknown, 1..=6).
+    pub(crate) functional_road_class: Option<u8>,
+    /// Form of way of the branch, mapped.
+    pub(crate) road_form: RoadForm,
 }
 
 impl Branch {
@@ -51,6 +56,18 @@ impl Branch {
             self.on_route == Some(TriState::Yes),
             self.probability_percent.map_or(-1, |p| (p * 1000.0) as i64),
         )
+    }
+}
+
+/// The key of a branch at its node: the SubPathIdx code, except for undescribed branches
+/// (SubPathIdx 5), of which a node may have several: 256 + their TurnAngle code (512
+/// without one), so that each keeps its entry and a retransmission finds it again.
+pub(crate) fn branch_key(sub_path: SubPath, wire_turn_angle_deg: Option<f64>) -> u16 {
+    match sub_path {
+        SubPath::Undescribed => wire_turn_angle_deg.map_or(512, |angle_deg| {
+            256 + (angle_deg / TURN_ANGLE_STEP_DEG).round().clamp(0.0, 255.0) as u16
+        }),
+        other => other.code() as u16,
     }
 }
 
@@ -69,8 +86,8 @@ pub(crate) struct PathData {
     pub(crate) speed_signs: Track<i64, Option<u8>>,
     /// Point-feature signs by (offset, sign-type code).
     pub(crate) points: Track<(i64, u8), ()>,
-    /// Branches by (offset, SubPathIdx code).
-    pub(crate) branches: Track<(i64, u8), Branch>,
+    /// Branches by (offset, [`branch_key`]).
+    pub(crate) branches: Track<(i64, u16), Branch>,
     /// The largest offset of any data message received on the path (what is known ends
     /// there), m.
     pub(crate) extent_m: Option<i64>,

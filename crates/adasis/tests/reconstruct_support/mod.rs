@@ -66,8 +66,10 @@ pub struct Comparison {
     pub curvature_error_per_m: f64,
     /// Largest |point offset error|, m.
     pub point_offset_error_m: f64,
-    /// Largest |turn angle error|, degrees.
+    /// Largest |turn angle error| of junction turns and side roads, degrees.
     pub turn_angle_error_deg: f64,
+    /// Side roads compared (class and form exact).
+    pub side_roads: usize,
 }
 
 impl Comparison {
@@ -83,6 +85,7 @@ impl Comparison {
             curvature_error_per_m: self.curvature_error_per_m.max(other.curvature_error_per_m),
             point_offset_error_m: self.point_offset_error_m.max(other.point_offset_error_m),
             turn_angle_error_deg: self.turn_angle_error_deg.max(other.turn_angle_error_deg),
+            side_roads: self.side_roads + other.side_roads,
         }
     }
 }
@@ -203,9 +206,14 @@ pub fn compare(
         }
     }
     for point in expected {
+        // Of the points of the kind at the offset (a node may have several side roads),
+        // the one nearest in angle.
         let found = got
             .iter()
-            .find(|candidate| same(candidate, start_m, point, 0.0));
+            .filter(|candidate| same(candidate, start_m, point, 0.0))
+            .min_by(|a, b| {
+                angle_error_deg(point.kind, a.kind).total_cmp(&angle_error_deg(point.kind, b.kind))
+            });
         let Some(found) = found else {
             return Err(format!("point {point:?} missing"));
         };
@@ -213,24 +221,54 @@ pub fn compare(
         comparison.point_offset_error_m = comparison
             .point_offset_error_m
             .max((found.offset_m + start_m - point.offset_m).abs());
+        let error = angle_error_deg(point.kind, found.kind);
+        if error > TURN_ANGLE_STEP_DEG / 2.0 + 1e-9 {
+            return Err(format!(
+                "{:?} at {} m: {:?} differs by {error} degrees",
+                point.kind, point.offset_m, found.kind
+            ));
+        }
+        comparison.turn_angle_error_deg = comparison.turn_angle_error_deg.max(error);
         if let (
-            PointKind::JunctionTurn {
-                turn_angle_deg: want,
+            PointKind::SideRoad {
+                functional_road_class: want_class,
+                road_form: want_form,
+                ..
             },
-            PointKind::JunctionTurn {
-                turn_angle_deg: have,
+            PointKind::SideRoad {
+                functional_road_class: have_class,
+                road_form: have_form,
+                ..
             },
         ) = (point.kind, found.kind)
         {
-            let error = ((have - want + 540.0).rem_euclid(360.0) - 180.0).abs();
-            if error > TURN_ANGLE_STEP_DEG / 2.0 + 1e-9 {
+            if (want_class, want_form) != (have_class, have_form) {
                 return Err(format!(
-                    "junction at {} m: {have} vs {want} degrees",
-                    point.offset_m
+                    "side road at {} m: {:?} vs {:?}",
+                    point.offset_m, found.kind, point.kind
                 ));
             }
-            comparison.turn_angle_error_deg = comparison.turn_angle_error_deg.max(error);
+            comparison.side_roads += 1;
         }
     }
     Ok(comparison)
+}
+
+/// The angle of a junction turn or side road, degrees (`None` for other kinds).
+fn angle_deg(kind: PointKind) -> Option<f64> {
+    match kind {
+        PointKind::JunctionTurn { turn_angle_deg } | PointKind::SideRoad { turn_angle_deg, .. } => {
+            Some(turn_angle_deg)
+        }
+        _ => None,
+    }
+}
+
+/// |angle difference| of two points of the same kind, degrees, across the ±180° seam (0
+/// for kinds without an angle).
+fn angle_error_deg(want: PointKind, have: PointKind) -> f64 {
+    match (angle_deg(want), angle_deg(have)) {
+        (Some(want), Some(have)) => ((have - want + 540.0).rem_euclid(360.0) - 180.0).abs(),
+        _ => 0.0,
+    }
 }
