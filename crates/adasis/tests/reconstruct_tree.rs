@@ -530,3 +530,116 @@ fn offsets_unwrap_across_the_13_bit_wrap() {
         assert!((vehicle.offset_m - (vehicle_m as f64 + 2.0)).abs() < 1e-9);
     }
 }
+
+/// A STUB with its route flag, class and form of way set.
+fn described_stub(
+    sub: SubPath,
+    probability: f64,
+    on_route: Option<TriState>,
+    turn_deg: f64,
+    class: u8,
+    form: FormOfWay,
+    last: bool,
+) -> Message {
+    let Message::Stub(mut stub) = stub(8, 400, sub, probability, false, turn_deg) else {
+        unreachable!("stub() makes a STUB")
+    };
+    stub.part_of_calculated_route = on_route;
+    stub.functional_road_class = Some(class);
+    stub.form_of_way = Some(form);
+    stub.last_stub_at_offset = last;
+    Message::Stub(stub)
+}
+
+/// Path 8 level to 1000 m; at 400 m its continuation (20 %) and a side road, path 9 (80 %,
+/// class 4 slip road 30 degrees left, 3 % uphill to 1500 m); the route flags as given.
+fn junction_with_a_probable_side_road(continuation_on_route: Option<TriState>) -> Reconstructor {
+    let mut reconstructor = Reconstructor::new(ReconstructorConfig::default());
+    let mut bus = Bus::default();
+    push_all(
+        &mut reconstructor,
+        &mut bus,
+        0.0,
+        vec![position(8, 100, 10.0)],
+    );
+    push_all(&mut reconstructor, &mut bus, 0.0, road(8, 0, 1000, 511));
+    let side_on_route = continuation_on_route.map(|_| TriState::No);
+    push_all(
+        &mut reconstructor,
+        &mut bus,
+        0.0,
+        vec![
+            described_stub(
+                SubPath::ParentContinuation,
+                20.0,
+                continuation_on_route,
+                0.0,
+                3,
+                FormOfWay::SingleCarriageway,
+                false,
+            ),
+            described_stub(
+                SubPath::Path(9),
+                80.0,
+                side_on_route,
+                30.0,
+                4,
+                FormOfWay::SlipRoad,
+                true,
+            ),
+        ],
+    );
+    push_all(&mut reconstructor, &mut bus, 0.0, road(9, 400, 1500, 541));
+    reconstructor
+}
+
+/// The horizon's junction turns and side roads by path offset.
+fn node_features(path: &rtdas_horizon::PathHorizon) -> Vec<(f64, PointKind)> {
+    path.horizon
+        .points()
+        .iter()
+        .filter(|point| {
+            matches!(
+                point.kind,
+                PointKind::JunctionTurn { .. } | PointKind::SideRoad { .. }
+            )
+        })
+        .map(|point| (point.offset_m + path.start_offset_m, point.kind))
+        .collect()
+}
+
+#[test]
+fn the_route_flag_outranks_probability_and_without_it_the_most_probable_branch_wins() {
+    // With a route: the continuation is on it, the side road (80 %) is not: the way ahead
+    // stays on path 8 (on-route first, spec §5.10) and the side road is a side road.
+    let reconstructor = junction_with_a_probable_side_road(Some(TriState::Yes));
+    let path = reconstructor.path_horizon(0.1).expect("horizon");
+    assert_eq!(path.end_offset_m(), 1000.0, "stays on path 8");
+    // The continuation's own angle (0: straight on) and the side road.
+    let features = node_features(&path);
+    assert_eq!(features.len(), 2, "{features:?}");
+    assert!(features.iter().all(|(offset_m, _)| *offset_m == 400.0));
+    assert!(features.iter().any(|(_, kind)| matches!(kind,
+        PointKind::JunctionTurn { turn_angle_deg } if turn_angle_deg.abs() < 1e-9)));
+    assert!(features.iter().any(|(_, kind)| matches!(kind,
+        PointKind::SideRoad { turn_angle_deg, functional_road_class: 4, road_form: RoadForm::SlipRoad }
+            if (turn_angle_deg - 30.0).abs() < 0.71)));
+    // Without route flags (a provider with no destination): the most probable path, spec
+    // §5.10 "follow child paths via the highest-probability ... STUB": path 9, uphill, a
+    // 30 degree left turn, and the main path's continuation is now the side road.
+    let reconstructor = junction_with_a_probable_side_road(None);
+    let path = reconstructor.path_horizon(0.1).expect("horizon");
+    assert_eq!(path.end_offset_m(), 1500.0, "follows path 9");
+    let slope = path.horizon.segments()
+        [path.horizon.segment_index_at(1200.0 - path.start_offset_m)]
+    .slope_percent;
+    assert!((slope - 3.0).abs() < 1e-9);
+    let features = node_features(&path);
+    assert_eq!(features.len(), 2, "{features:?}");
+    assert!(features.iter().all(|(offset_m, _)| *offset_m == 400.0));
+    assert!(features.iter().any(|(_, kind)| matches!(kind,
+        PointKind::JunctionTurn { turn_angle_deg } if (turn_angle_deg - 30.0).abs() < 0.71)));
+    assert!(features.iter().any(|(_, kind)| matches!(kind,
+        PointKind::SideRoad { turn_angle_deg, functional_road_class: 3, road_form: RoadForm::Normal }
+            if turn_angle_deg.abs() < 1e-9)));
+}
