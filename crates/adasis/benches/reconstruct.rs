@@ -3,7 +3,8 @@
 //! 40 km mountain road at 20 m/s (building the real CG-2 needs the OSM import, too slow
 //! for a benchmark's setup) with the CG-2's character: curvature changing at every 5 m
 //! segment, slope at most of them, a speed-limit or
-//! form change every ~400 m, a point feature every ~150 m, a junction turn every ~2 km.
+//! form change every ~400 m, a point feature every ~150 m, a junction turn every ~2 km,
+//! about 5 side roads per km (each a STUB with a sub-path).
 //!
 //! * `push`: decode + reconstruct per frame (throughput in frames), both byte orders.
 //! * `path_horizon_8km`: building the 8 km `PathHorizon` once (what the advisor asks for
@@ -21,15 +22,21 @@ use rtdas_adasis::{
 };
 use rtdas_horizon::{Horizon, PointFeature, PointKind, RoadForm, Segment, SegmentFlags};
 
-/// A deterministic winding mountain road of `length_m` in 5 m segments.
-fn mountain_road(length_m: f64) -> Horizon {
-    let mut state = 0x9E37_79B9_7F4A_7C15u64;
-    let mut next = move || {
+/// A deterministic xorshift generator of numbers in [0, 1).
+fn generator(mut state: u64) -> impl FnMut() -> f64 {
+    move || {
         state ^= state << 13;
         state ^= state >> 7;
         state ^= state << 17;
         (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    }
+}
+
+/// A deterministic winding mountain road of `length_m` in 5 m segments.
+fn mountain_road(length_m: f64) -> Horizon {
+    let mut next = generator(0x9E37_79B9_7F4A_7C15);
+    // Side roads from a generator of their own, so the road is the same with or without.
+    let mut side = generator(0xD1B5_4A32_D192_ED03);
     let count = (length_m / 5.0) as usize;
     let mut segments = Vec::with_capacity(count);
     let mut points = Vec::new();
@@ -65,6 +72,21 @@ fn mountain_road(length_m: f64) -> Horizon {
                 },
             });
         }
+        // About 5 side roads per km (the bundled routes have 4.4 to 5.8), one or two per
+        // node, any class and angle.
+        if side() < 0.022 {
+            for _ in 0..1 + usize::from(side() < 0.1) {
+                points.push(PointFeature {
+                    offset_m,
+                    kind: PointKind::SideRoad {
+                        turn_angle_deg: 179.0 - side() * 358.0,
+                        functional_road_class: 1 + (side() * 6.0) as u8 % 6,
+                        road_form: [RoadForm::Normal, RoadForm::SlipRoad, RoadForm::Service]
+                            [(side() * 3.0) as usize % 3],
+                    },
+                });
+            }
+        }
         segments.push(
             Segment::straight(5.0)
                 .with_curvature_per_m(curvature)
@@ -88,6 +110,9 @@ fn stream(road: &Horizon, order: ByteOrder) -> Vec<(f64, Frame)> {
         ..ProviderConfig::default()
     };
     let mut provider = Provider::new(road, config).expect("provider");
+    let counts = provider.planned_counts();
+    // 204 side roads, 13 of them where all 55 sub-path indices are in use (SubPathIdx 5).
+    assert!(counts.side_road > 150, "side roads: {counts:?}");
     let mut frames = Vec::new();
     let steps = (road.length_m() / 20.0 / 0.1) as usize;
     for step in 0..=steps {

@@ -138,8 +138,28 @@ fn side_roads_are_stub_sets_with_recycled_sub_paths() {
                 }
             }
         }
+        // The most side roads within one reuse distance: more than 55 cannot all have a
+        // sub-path at once.
+        let side_offsets_m: Vec<f64> = horizon
+            .points()
+            .iter()
+            .filter(|point| matches!(point.kind, PointKind::SideRoad { .. }))
+            .map(|point| point.offset_m)
+            .collect();
+        let densest = (0..side_offsets_m.len())
+            .map(|first| {
+                side_offsets_m[first..]
+                    .iter()
+                    .take_while(|&&offset_m| offset_m - side_offsets_m[first] < reuse_after_m)
+                    .count()
+            })
+            .max()
+            .unwrap_or(0);
+        if densest <= 55 {
+            assert_eq!(counts.side_road_without_path, 0, "{name}");
+        }
         println!(
-            "{name}: {:.1} km, {} nodes with STUBs, {side} side roads, {with_path} with a sub-path ({} indices), {} as SubPathIdx 5",
+            "{name}: {:.1} km, {} nodes with STUBs, {side} side roads, {with_path} with a sub-path ({} indices), {} as SubPathIdx 5; most side roads within {reuse_after_m} m: {densest}",
             horizon.length_m() / 1000.0,
             nodes.len(),
             last_use.len(),

@@ -60,13 +60,28 @@ struct SegmentRecord {
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 enum PointRecord {
-    Stop { offset_m: f64 },
-    GiveWay { offset_m: f64 },
-    TrafficSignals { offset_m: f64 },
-    PedestrianCrossing { offset_m: f64 },
-    SpeedBump { offset_m: f64 },
-    JunctionTurn { offset_m: f64, turn_angle_deg: f64 },
-    EndOfRoute { offset_m: f64 },
+    Stop {
+        offset_m: f64,
+    },
+    GiveWay {
+        offset_m: f64,
+    },
+    TrafficSignals {
+        offset_m: f64,
+    },
+    PedestrianCrossing {
+        offset_m: f64,
+    },
+    SpeedBump {
+        offset_m: f64,
+    },
+    JunctionTurn {
+        offset_m: f64,
+        turn_angle_deg: f64,
+    },
+    EndOfRoute {
+        offset_m: f64,
+    },
     SideRoad {
         offset_m: f64,
         turn_angle_deg: f64,
@@ -104,9 +119,8 @@ impl PointRecord {
                 offset_m,
                 PointKind::SideRoad {
                     turn_angle_deg,
-                    functional_road_class: u8::try_from(functional_road_class).map_err(|_| {
-                        functional_road_class_error(index, functional_road_class)
-                    })?,
+                    functional_road_class: u8::try_from(functional_road_class)
+                        .map_err(|_| functional_road_class_error(index, functional_road_class))?,
                     road_form,
                 },
             ),

@@ -1,9 +1,7 @@
 //! The validated horizon: contiguous segments plus point features sorted by offset.
 
 use crate::error::HorizonError;
-use crate::point::{
-    PointFeature, PointKind, MAX_FUNCTIONAL_ROAD_CLASS, MIN_FUNCTIONAL_ROAD_CLASS,
-};
+use crate::point::{PointFeature, PointKind, MAX_FUNCTIONAL_ROAD_CLASS, MIN_FUNCTIONAL_ROAD_CLASS};
 use crate::segment::{Segment, MAX_SLOPE_PERCENT};
 use crate::units;
 
