@@ -3,7 +3,7 @@
 //! configuration checks.
 
 use rtdas_adasis::provider::mapping::{wire_offset_m, TURN_ANGLE_STEP_DEG};
-use rtdas_adasis::provider::{RetransmissionConfig, SlopeProfile};
+use rtdas_adasis::provider::{RetransmissionConfig, SideRoads, SlopeProfile};
 use rtdas_adasis::{
     curvature, decode, ByteOrder, CanId, CanIds, Message, MessageType, PositionPath, Provider,
     ProviderConfig, ProviderError, TimedFrame, VehicleState,
@@ -359,4 +359,30 @@ fn configurations_are_checked() {
         .expect_err("typo")
         .to_string()
         .contains("horizon_lenght_m"));
+}
+
+#[test]
+fn side_roads_are_a_provider_setting_in_toml() {
+    let parse = |text: &str| toml::from_str::<ProviderConfig>(text);
+    assert_eq!(
+        parse("").expect("empty file").side_roads,
+        SideRoads::Announce
+    );
+    assert_eq!(
+        parse(r#"side_roads = "none""#).expect("none").side_roads,
+        SideRoads::None
+    );
+    assert_eq!(
+        parse(r#"side_roads = "announce""#)
+            .expect("announce")
+            .side_roads,
+        SideRoads::Announce
+    );
+    let error = parse(r#"side_roads = "some""#).expect_err("unknown value");
+    assert!(
+        error
+            .to_string()
+            .contains("unknown variant `some`, expected `announce` or `none`"),
+        "{error}"
+    );
 }

@@ -195,6 +195,21 @@ fn push_all(reconstructor: &mut Reconstructor, bus: &mut Bus, time_s: f64, messa
     }
 }
 
+/// A reconstructor that has heard the vehicle at 100 m on path 8 and the level, straight
+/// path 8 from 0 to 1000 m, and the bus it heard them on.
+fn on_a_level_road() -> (Reconstructor, Bus) {
+    let mut reconstructor = Reconstructor::new(ReconstructorConfig::default());
+    let mut bus = Bus::default();
+    push_all(
+        &mut reconstructor,
+        &mut bus,
+        0.0,
+        vec![position(8, 100, 10.0)],
+    );
+    push_all(&mut reconstructor, &mut bus, 0.0, road(8, 0, 1000, 511));
+    (reconstructor, bus)
+}
+
 #[test]
 fn retransmissions_of_held_content_change_nothing() {
     let mut reconstructor = Reconstructor::new(ReconstructorConfig::default());
@@ -266,15 +281,7 @@ fn retransmissions_of_held_content_change_nothing() {
 
 #[test]
 fn an_update_replaces_the_segment() {
-    let mut reconstructor = Reconstructor::new(ReconstructorConfig::default());
-    let mut bus = Bus::default();
-    push_all(
-        &mut reconstructor,
-        &mut bus,
-        0.0,
-        vec![position(8, 100, 10.0)],
-    );
-    push_all(&mut reconstructor, &mut bus, 0.0, road(8, 0, 1000, 511));
+    let (mut reconstructor, mut bus) = on_a_level_road();
     push_all(
         &mut reconstructor,
         &mut bus,
@@ -303,15 +310,7 @@ fn an_update_replaces_the_segment() {
 
 #[test]
 fn the_tree_follows_the_on_route_branch_and_prunes_what_is_passed() {
-    let mut reconstructor = Reconstructor::new(ReconstructorConfig::default());
-    let mut bus = Bus::default();
-    push_all(
-        &mut reconstructor,
-        &mut bus,
-        0.0,
-        vec![position(8, 100, 10.0)],
-    );
-    push_all(&mut reconstructor, &mut bus, 0.0, road(8, 0, 1000, 511));
+    let (mut reconstructor, mut bus) = on_a_level_road();
     // At 400 m: the route turns right 90 degrees onto path 9 (uphill 3 %); path 8 goes on
     // straight, off the route; path 10 is a branch that is not followed.
     push_all(
@@ -554,15 +553,7 @@ fn described_stub(
 /// Path 8 level to 1000 m; at 400 m its continuation (20 %) and a side road, path 9 (80 %,
 /// class 4 slip road 30 degrees left, 3 % uphill to 1500 m); the route flags as given.
 fn junction_with_a_probable_side_road(continuation_on_route: Option<TriState>) -> Reconstructor {
-    let mut reconstructor = Reconstructor::new(ReconstructorConfig::default());
-    let mut bus = Bus::default();
-    push_all(
-        &mut reconstructor,
-        &mut bus,
-        0.0,
-        vec![position(8, 100, 10.0)],
-    );
-    push_all(&mut reconstructor, &mut bus, 0.0, road(8, 0, 1000, 511));
+    let (mut reconstructor, mut bus) = on_a_level_road();
     let side_on_route = continuation_on_route.map(|_| TriState::No);
     push_all(
         &mut reconstructor,

@@ -2,23 +2,14 @@
 //! hairpin radii against circles fitted to the OSM nodes, a critical point at every
 //! roundabout, finite numbers everywhere.
 
+mod andorra_support;
+
 use rtdas_horizon::{Horizon, RoadForm};
-use rtdas_map::dem::{ElevationModel, SrtmTile};
-use rtdas_map::osm::import_pbf;
 use rtdas_map::route::Route;
 use rtdas_map::route_horizon::{
     build_route_horizon, geodesic_distance_m, RouteHorizon, RouteHorizonConfig,
 };
 use rtdas_map::routing::{LatLon, Router};
-
-const OSM: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../../data/osm/andorra-latest.osm.pbf"
-);
-const DEM: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../../data/dem/N42E001.hgt.zip"
-);
 
 /// Andorra la Vella (Plaça del Poble), the Port d'Envalira, Pas de la Casa, Sant Julià.
 const ANDORRA_LA_VELLA: (f64, f64) = (42.5066, 1.5218);
@@ -35,12 +26,8 @@ struct Routed {
 }
 
 fn routes() -> Vec<(&'static str, Routed)> {
-    let network = import_pbf(&std::fs::read(OSM).expect("extract")).expect("import");
-    let mut elevation = ElevationModel::new();
-    elevation.add(
-        SrtmTile::from_file_bytes("N42E001.hgt.zip", &std::fs::read(DEM).expect("tile"))
-            .expect("tile"),
-    );
+    let network = andorra_support::network();
+    let elevation = andorra_support::elevation();
     let router = Router::new(&network);
     let at = |(lat, lon): (f64, f64)| LatLon::new(lat, lon);
     let cases = [

@@ -5,31 +5,19 @@
 //!
 //! `cargo test -p rtdas-map --test route_side_roads -- --nocapture` prints the counts.
 
+mod andorra_support;
+
 use rtdas_horizon::{PointKind, RoadForm};
-use rtdas_map::dem::{ElevationModel, SrtmTile};
 use rtdas_map::named_routes::parse_routes;
-use rtdas_map::osm::import_pbf;
 use rtdas_map::route_horizon::{build_route_horizon, RouteHorizonConfig};
 use rtdas_map::routing::Router;
 
-const OSM: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../../data/osm/andorra-latest.osm.pbf"
-);
-const DEM: &str = concat!(
-    env!("CARGO_MANIFEST_DIR"),
-    "/../../data/dem/N42E001.hgt.zip"
-);
 const ROUTES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../../data/routes.toml");
 
 #[test]
 fn side_roads_of_the_named_routes() {
-    let network = import_pbf(&std::fs::read(OSM).expect("extract")).expect("import");
-    let mut elevation = ElevationModel::new();
-    elevation.add(
-        SrtmTile::from_file_bytes("N42E001.hgt.zip", &std::fs::read(DEM).expect("tile"))
-            .expect("tile"),
-    );
+    let network = andorra_support::network();
+    let elevation = andorra_support::elevation();
     let routes = parse_routes(&std::fs::read_to_string(ROUTES).expect("routes")).expect("parse");
     let router = Router::new(&network);
     let mut report = Vec::new();
