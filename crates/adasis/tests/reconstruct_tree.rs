@@ -195,6 +195,21 @@ fn push_all(reconstructor: &mut Reconstructor, bus: &mut Bus, time_s: f64, messa
     }
 }
 
+/// A reconstructor that has heard the vehicle at 100 m on path 8 and the level, straight
+/// path 8 from 0 to 1000 m, and the bus it heard them on.
+fn on_a_level_road() -> (Reconstructor, Bus) {
+    let mut reconstructor = Reconstructor::new(ReconstructorConfig::default());
+    let mut bus = Bus::default();
+    push_all(
+        &mut reconstructor,
+        &mut bus,
+        0.0,
+        vec![position(8, 100, 10.0)],
+    );
+    push_all(&mut reconstructor, &mut bus, 0.0, road(8, 0, 1000, 511));
+    (reconstructor, bus)
+}
+
 #[test]
 fn retransmissions_of_held_content_change_nothing() {
     let mut reconstructor = Reconstructor::new(ReconstructorConfig::default());
@@ -266,15 +281,7 @@ fn retransmissions_of_held_content_change_nothing() {
 
 #[test]
 fn an_update_replaces_the_segment() {
-    let mut reconstructor = Reconstructor::new(ReconstructorConfig::default());
-    let mut bus = Bus::default();
-    push_all(
-        &mut reconstructor,
-        &mut bus,
-        0.0,
-        vec![position(8, 100, 10.0)],
-    );
-    push_all(&mut reconstructor, &mut bus, 0.0, road(8, 0, 1000, 511));
+    let (mut reconstructor, mut bus) = on_a_level_road();
     push_all(
         &mut reconstructor,
         &mut bus,
@@ -303,15 +310,7 @@ fn an_update_replaces_the_segment() {
 
 #[test]
 fn the_tree_follows_the_on_route_branch_and_prunes_what_is_passed() {
-    let mut reconstructor = Reconstructor::new(ReconstructorConfig::default());
-    let mut bus = Bus::default();
-    push_all(
-        &mut reconstructor,
-        &mut bus,
-        0.0,
-        vec![position(8, 100, 10.0)],
-    );
-    push_all(&mut reconstructor, &mut bus, 0.0, road(8, 0, 1000, 511));
+    let (mut reconstructor, mut bus) = on_a_level_road();
     // At 400 m: the route turns right 90 degrees onto path 9 (uphill 3 %); path 8 goes on
     // straight, off the route; path 10 is a branch that is not followed.
     push_all(
@@ -529,4 +528,109 @@ fn offsets_unwrap_across_the_13_bit_wrap() {
         let vehicle = reconstructor.vehicle_position(time_s).expect("position");
         assert!((vehicle.offset_m - (vehicle_m as f64 + 2.0)).abs() < 1e-9);
     }
+}
+
+/// A STUB with its route flag, class and form of way set.
+fn described_stub(
+    sub: SubPath,
+    probability: f64,
+    on_route: Option<TriState>,
+    turn_deg: f64,
+    class: u8,
+    form: FormOfWay,
+    last: bool,
+) -> Message {
+    let Message::Stub(mut stub) = stub(8, 400, sub, probability, false, turn_deg) else {
+        unreachable!("stub() makes a STUB")
+    };
+    stub.part_of_calculated_route = on_route;
+    stub.functional_road_class = Some(class);
+    stub.form_of_way = Some(form);
+    stub.last_stub_at_offset = last;
+    Message::Stub(stub)
+}
+
+/// Path 8 level to 1000 m; at 400 m its continuation (20 %) and a side road, path 9 (80 %,
+/// class 4 slip road 30 degrees left, 3 % uphill to 1500 m); the route flags as given.
+fn junction_with_a_probable_side_road(continuation_on_route: Option<TriState>) -> Reconstructor {
+    let (mut reconstructor, mut bus) = on_a_level_road();
+    let side_on_route = continuation_on_route.map(|_| TriState::No);
+    push_all(
+        &mut reconstructor,
+        &mut bus,
+        0.0,
+        vec![
+            described_stub(
+                SubPath::ParentContinuation,
+                20.0,
+                continuation_on_route,
+                0.0,
+                3,
+                FormOfWay::SingleCarriageway,
+                false,
+            ),
+            described_stub(
+                SubPath::Path(9),
+                80.0,
+                side_on_route,
+                30.0,
+                4,
+                FormOfWay::SlipRoad,
+                true,
+            ),
+        ],
+    );
+    push_all(&mut reconstructor, &mut bus, 0.0, road(9, 400, 1500, 541));
+    reconstructor
+}
+
+/// The horizon's junction turns and side roads by path offset.
+fn node_features(path: &rtdas_horizon::PathHorizon) -> Vec<(f64, PointKind)> {
+    path.horizon
+        .points()
+        .iter()
+        .filter(|point| {
+            matches!(
+                point.kind,
+                PointKind::JunctionTurn { .. } | PointKind::SideRoad { .. }
+            )
+        })
+        .map(|point| (point.offset_m + path.start_offset_m, point.kind))
+        .collect()
+}
+
+#[test]
+fn the_route_flag_outranks_probability_and_without_it_the_most_probable_branch_wins() {
+    // With a route: the continuation is on it, the side road (80 %) is not: the way ahead
+    // stays on path 8 (on-route first, spec §5.10) and the side road is a side road.
+    let reconstructor = junction_with_a_probable_side_road(Some(TriState::Yes));
+    let path = reconstructor.path_horizon(0.1).expect("horizon");
+    assert_eq!(path.end_offset_m(), 1000.0, "stays on path 8");
+    // The continuation's own angle (0: straight on) and the side road.
+    let features = node_features(&path);
+    assert_eq!(features.len(), 2, "{features:?}");
+    assert!(features.iter().all(|(offset_m, _)| *offset_m == 400.0));
+    assert!(features.iter().any(|(_, kind)| matches!(kind,
+        PointKind::JunctionTurn { turn_angle_deg } if turn_angle_deg.abs() < 1e-9)));
+    assert!(features.iter().any(|(_, kind)| matches!(kind,
+        PointKind::SideRoad { turn_angle_deg, functional_road_class: 4, road_form: RoadForm::SlipRoad }
+            if (turn_angle_deg - 30.0).abs() < 0.71)));
+    // Without route flags (a provider with no destination): the most probable path, spec
+    // §5.10 "follow child paths via the highest-probability ... STUB": path 9, uphill, a
+    // 30 degree left turn, and the main path's continuation is now the side road.
+    let reconstructor = junction_with_a_probable_side_road(None);
+    let path = reconstructor.path_horizon(0.1).expect("horizon");
+    assert_eq!(path.end_offset_m(), 1500.0, "follows path 9");
+    let slope = path.horizon.segments()
+        [path.horizon.segment_index_at(1200.0 - path.start_offset_m)]
+    .slope_percent;
+    assert!((slope - 3.0).abs() < 1e-9);
+    let features = node_features(&path);
+    assert_eq!(features.len(), 2, "{features:?}");
+    assert!(features.iter().all(|(offset_m, _)| *offset_m == 400.0));
+    assert!(features.iter().any(|(_, kind)| matches!(kind,
+        PointKind::JunctionTurn { turn_angle_deg } if (turn_angle_deg - 30.0).abs() < 0.71)));
+    assert!(features.iter().any(|(_, kind)| matches!(kind,
+        PointKind::SideRoad { turn_angle_deg, functional_road_class: 3, road_form: RoadForm::Normal }
+            if turn_angle_deg.abs() < 1e-9)));
 }

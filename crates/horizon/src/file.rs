@@ -7,7 +7,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::error::HorizonError;
 use crate::file_error::key_path;
-use crate::horizon::Horizon;
+use crate::horizon::{functional_road_class_error, Horizon};
 use crate::point::{PointFeature, PointKind};
 use crate::segment::{RoadForm, Segment, SegmentFlags};
 use crate::units::{kmh_to_mps, mps_to_kmh};
@@ -60,17 +60,43 @@ struct SegmentRecord {
 #[derive(Debug, Serialize, Deserialize)]
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 enum PointRecord {
-    Stop { offset_m: f64 },
-    GiveWay { offset_m: f64 },
-    TrafficSignals { offset_m: f64 },
-    PedestrianCrossing { offset_m: f64 },
-    SpeedBump { offset_m: f64 },
-    JunctionTurn { offset_m: f64, turn_angle_deg: f64 },
-    EndOfRoute { offset_m: f64 },
+    Stop {
+        offset_m: f64,
+    },
+    GiveWay {
+        offset_m: f64,
+    },
+    TrafficSignals {
+        offset_m: f64,
+    },
+    PedestrianCrossing {
+        offset_m: f64,
+    },
+    SpeedBump {
+        offset_m: f64,
+    },
+    JunctionTurn {
+        offset_m: f64,
+        turn_angle_deg: f64,
+    },
+    EndOfRoute {
+        offset_m: f64,
+    },
+    SideRoad {
+        offset_m: f64,
+        turn_angle_deg: f64,
+        /// Wider than the domain's `u8` so that an out-of-range class is reported with
+        /// its key, not as a type error of the point.
+        functional_road_class: i64,
+        #[serde(default, skip_serializing_if = "is_normal")]
+        road_form: RoadForm,
+    },
 }
 
 impl PointRecord {
-    fn into_domain(self) -> PointFeature {
+    /// The point of record `index` (side roads with a class beyond `u8` are refused here;
+    /// [`Horizon::new`] validates the rest).
+    fn into_domain(self, index: usize) -> Result<PointFeature, HorizonError> {
         let (offset_m, kind) = match self {
             PointRecord::Stop { offset_m } => (offset_m, PointKind::Stop),
             PointRecord::GiveWay { offset_m } => (offset_m, PointKind::GiveWay),
@@ -84,8 +110,22 @@ impl PointRecord {
                 turn_angle_deg,
             } => (offset_m, PointKind::JunctionTurn { turn_angle_deg }),
             PointRecord::EndOfRoute { offset_m } => (offset_m, PointKind::EndOfRoute),
+            PointRecord::SideRoad {
+                offset_m,
+                turn_angle_deg,
+                functional_road_class,
+                road_form,
+            } => (
+                offset_m,
+                PointKind::SideRoad {
+                    turn_angle_deg,
+                    functional_road_class: u8::try_from(functional_road_class)
+                        .map_err(|_| functional_road_class_error(index, functional_road_class))?,
+                    road_form,
+                },
+            ),
         };
-        PointFeature { offset_m, kind }
+        Ok(PointFeature { offset_m, kind })
     }
 
     fn from_domain(point: &PointFeature) -> Self {
@@ -101,6 +141,16 @@ impl PointRecord {
                 turn_angle_deg,
             },
             PointKind::EndOfRoute => PointRecord::EndOfRoute { offset_m },
+            PointKind::SideRoad {
+                turn_angle_deg,
+                functional_road_class,
+                road_form,
+            } => PointRecord::SideRoad {
+                offset_m,
+                turn_angle_deg,
+                functional_road_class: i64::from(functional_road_class),
+                road_form,
+            },
         }
     }
 }
@@ -169,8 +219,9 @@ impl Horizon {
         let points = file
             .points
             .into_iter()
-            .map(PointRecord::into_domain)
-            .collect();
+            .enumerate()
+            .map(|(index, record)| record.into_domain(index))
+            .collect::<Result<Vec<_>, _>>()?;
         Horizon::new(segments, points)
     }
 
