@@ -41,10 +41,11 @@ fn check(what: &str, document: &serde_json::Value) {
         "{what}: coasting costs time"
     );
     // ice-compact's cap 1.5 (normal style 1.5) plus 0.5 of room to correct towards the
-    // profile is what the driver asks for at most; the car decelerates up to 0.15 more in
-    // gear where the engine braking grows within a step (measured 2.15 on the CG-2).
+    // profile is what the driver asks for at most, and where coasting up a climb would
+    // decelerate more, the driver holds the cap with throttle in gear (before that, 2.15 in
+    // gear on the CG-2 and 2.47 in neutral on the CG-3 to Ordino).
     assert!(
-        number(document, "advised_max_deceleration_mps2") <= 2.2,
+        number(document, "advised_max_deceleration_mps2") <= 2.0 + 1e-3,
         "{what}"
     );
     let events = document["events"].as_array().expect("events");

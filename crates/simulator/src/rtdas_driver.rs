@@ -263,10 +263,27 @@ impl<D: Driver, A: Advisor> Driver for RtdasDriver<D, A> {
         } else {
             0.0
         };
+        // Released, where the climb (and in gear the engine braking) decelerate more than the
+        // cap (a low gear on a steep climb): a little throttle in gear keeps the deceleration
+        // at the cap (a hybrid's machine is in the released force already).
+        // Coasting in neutral up such a climb, the driver engages the gear to do the same.
+        let released_mps2 = (released_force_n - view.road_load_n) / mass_kg;
+        let over_cap = brake == 0.0 && released_mps2 < -cap_mps2;
+        let accelerator = if over_cap {
+            let span_n = view.full_force_n - view.released_force_n;
+            let capped_n = view.mass_kg * -cap_mps2 + view.road_load_n;
+            if span_n > 0.0 {
+                ((capped_n - view.released_force_n) / span_n).clamp(0.0, 1.0)
+            } else {
+                0.0
+            }
+        } else {
+            0.0
+        };
         Pedals {
-            accelerator: 0.0,
+            accelerator,
             brake,
-            neutral,
+            neutral: neutral && !over_cap,
             target_speed_mps: Some(profile_speed_mps),
         }
     }

@@ -184,7 +184,7 @@ fn honouring_the_release_points_meets_the_critical_speeds() {
                 .max(DriverStyle::normal().comfortable_braking_mps2)
                 + CORRECTION_MPS2;
             assert!(
-                with.advised_max_deceleration_mps2 <= limit_mps2 + 0.1,
+                with.advised_max_deceleration_mps2 <= limit_mps2 + 1e-3,
                 "{name} {coast_mode:?}: {} m/s^2 while advised",
                 with.advised_max_deceleration_mps2
             );
@@ -305,7 +305,7 @@ fn a_hybrid_honouring_the_release_points_meets_the_critical_speeds() {
             .max_deceleration_mps2
             .max(DriverStyle::normal().comfortable_braking_mps2)
             + CORRECTION_MPS2;
-        assert!(with.advised_max_deceleration_mps2 <= limit_mps2 + 0.1);
+        assert!(with.advised_max_deceleration_mps2 <= limit_mps2 + 1e-3);
         assert!((with.report.distance_m - without.report.distance_m).abs() < 1.0);
         assert!(with.report.soc_corrected_fuel_j < without.report.soc_corrected_fuel_j);
         assert!(with.report.friction_brake_energy_j < without.report.friction_brake_energy_j);
