@@ -89,14 +89,16 @@ impl RouteListFile {
                 let route = &self.routes[index];
                 let horizon = match (&route.input, &map, &router) {
                     (RouteInput::Positions(positions), Some(map), Some(router)) => {
-                        let to_lat_lon = |(lat, lon): (f64, f64)| LatLon::new(lat, lon);
-                        let vias: Vec<LatLon> =
-                            positions.via_deg.iter().copied().map(to_lat_lon).collect();
                         let request = RouteRequest {
                             label: format!("route {:?}", route.name),
-                            from: to_lat_lon(positions.from_deg),
-                            to: to_lat_lon(positions.to_deg),
-                            vias,
+                            from: positions.from_deg.into(),
+                            to: positions.to_deg.into(),
+                            vias: positions
+                                .via_deg
+                                .iter()
+                                .copied()
+                                .map(LatLon::from)
+                                .collect(),
                         };
                         map.route(router, &request)
                             .map(|routed| routed.built.horizon)

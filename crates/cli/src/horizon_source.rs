@@ -142,13 +142,9 @@ impl RouteRequest {
     pub fn named(named: &NamedRoute) -> Self {
         RouteRequest {
             label: format!("{}: {}", named.name, named.description),
-            from: LatLon::new(named.from_deg.0, named.from_deg.1),
-            to: LatLon::new(named.to_deg.0, named.to_deg.1),
-            vias: named
-                .via_deg
-                .iter()
-                .map(|&(lat, lon)| LatLon::new(lat, lon))
-                .collect(),
+            from: named.from_deg.into(),
+            to: named.to_deg.into(),
+            vias: named.via_deg.iter().copied().map(LatLon::from).collect(),
         }
     }
 }

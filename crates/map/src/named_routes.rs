@@ -41,9 +41,8 @@ impl NamedRoute {
     /// The route over `router`'s network from origin through the via points to the
     /// destination.
     pub fn route(&self, router: &Router<'_>) -> Result<Route, RoutingError> {
-        let position = |(lat, lon): (f64, f64)| LatLon::new(lat, lon);
-        let vias: Vec<LatLon> = self.via_deg.iter().copied().map(position).collect();
-        router.route(position(self.from_deg), position(self.to_deg), &vias)
+        let vias: Vec<LatLon> = self.via_deg.iter().copied().map(LatLon::from).collect();
+        router.route(self.from_deg.into(), self.to_deg.into(), &vias)
     }
 }
 

@@ -18,6 +18,13 @@ impl LatLon {
     }
 }
 
+impl From<(f64, f64)> for LatLon {
+    /// A position from `(latitude, longitude)` in degrees, as route files store them.
+    fn from((lat_deg, lon_deg): (f64, f64)) -> Self {
+        LatLon::new(lat_deg, lon_deg)
+    }
+}
+
 impl std::fmt::Display for LatLon {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(f, "({:.6}, {:.6})", self.lat_deg, self.lon_deg)
