@@ -135,7 +135,7 @@ pub(crate) fn run_range(
     let last_segment = tail.segments().len() - 1;
     let path_end_m = full.path_boundaries_m[end];
     let mut segment = 0;
-    for point in &scratch.pass.points {
+    for point in scratch.pass.points.as_slice() {
         while segment < last_segment && tail_boundaries_m[segment + 1] <= point.offset_m {
             segment += 1;
         }

@@ -45,6 +45,7 @@ fn main() {
         }
         let cruise = buffers
             .points
+            .as_slice()
             .iter()
             .filter(|point| point.mode == ProfileMode::Cruise)
             .count();

@@ -12,6 +12,7 @@ use crate::deceleration::{PreparedPiece, Retardation};
 use crate::integrate::{larger, locate, step_on_piece, Thresholds};
 use crate::mode::ProfileMode;
 use crate::profile::ProfilePoint;
+use crate::profile_buffer::ProfileBuffer;
 
 /// What a run reads.
 pub(crate) struct RunInput<'a> {
@@ -54,7 +55,7 @@ pub(crate) struct RunState {
 /// Advances `state` upstream over as many segments as the fast path covers, writing one
 /// point per segment (in reverse order) into `points`.
 #[inline(always)]
-pub(crate) fn run(input: &RunInput<'_>, points: &mut Vec<ProfilePoint>, state: &mut RunState) {
+pub(crate) fn run(input: &RunInput<'_>, points: &mut ProfileBuffer, state: &mut RunState) {
     let pieces = input.retardation.prepared();
     let mut s = *state;
     while s.index > 0 {
@@ -81,7 +82,7 @@ pub(crate) fn run(input: &RunInput<'_>, points: &mut Vec<ProfilePoint>, state: &
 /// envelope does not rise and no critical point is inside: what the general path does
 /// there, the profile at the envelope (a step where it rises downstream), no totals.
 #[inline(always)]
-pub(crate) fn cruise(input: &RunInput<'_>, points: &mut Vec<ProfilePoint>, state: &mut RunState) {
+pub(crate) fn cruise(input: &RunInput<'_>, points: &mut ProfileBuffer, state: &mut RunState) {
     let mut s = *state;
     while s.index > 0 {
         let segment = s.index - 1;
@@ -107,15 +108,12 @@ pub(crate) fn cruise(input: &RunInput<'_>, points: &mut Vec<ProfilePoint>, state
 
 /// `Pass::push` of a cruise point (no totals), with the last point in registers.
 #[inline(always)]
-fn push_cruise(points: &mut Vec<ProfilePoint>, s: &mut RunState, offset_m: f64, speed_sq: f64) {
+fn push_cruise(points: &mut ProfileBuffer, s: &mut RunState, offset_m: f64, speed_sq: f64) {
     let speed_mps = larger(speed_sq, 0.0).sqrt();
     if s.last_offset_m == offset_m && s.last_speed_mps == speed_mps {
         return;
     }
-    if points.len() == points.capacity() {
-        points.reserve_exact(points.capacity() / 32 + 64);
-    }
-    points.push(ProfilePoint {
+    points.push_front(ProfilePoint {
         offset_m,
         speed_mps,
         mode: ProfileMode::Cruise,
@@ -126,25 +124,37 @@ fn push_cruise(points: &mut Vec<ProfilePoint>, s: &mut RunState, offset_m: f64, 
 
 /// The run's segments on `piece` (`CLOSED_FORM` is `piece.closed_form`): true if it stopped
 /// because u left the piece, false if the segment needs the general path.
+///
+/// The segments, their envelope and slope are read through reversed iterators zipped with
+/// the output's free slots (room for one point per segment is made first), so that the
+/// loop has no bounds or capacity checks; the point at a segment's start never repeats the
+/// last one (its offset is lower), so neither is that checked.
 #[inline(always)]
 fn run_on_piece<const CLOSED_FORM: bool>(
     input: &RunInput<'_>,
-    points: &mut Vec<ProfilePoint>,
+    points: &mut ProfileBuffer,
     state: &mut RunState,
     piece: &PreparedPiece,
     piece_index: usize,
 ) -> bool {
     let mut s = *state;
+    let index = s.index;
+    let starts_m = &input.boundaries_m[..index];
+    let caps_mps = &input.cruise_speed_mps[..index];
+    let slopes = &input.slope_sin_cos[..index];
+    let slots = points.free_front(index);
     // sqrt(u) of the current boundary: computed once, then the point's speed.
     let mut speed_mps = larger(s.speed_sq, 0.0).sqrt();
-    let left_piece = loop {
-        if s.index == 0 {
-            break false;
-        }
-        let segment = s.index - 1;
-        let start_m = input.boundaries_m[segment];
-        let end_m = input.boundaries_m[s.index];
-        let cap_mps = input.cruise_speed_mps[segment];
+    let mut end_m = input.boundaries_m[index];
+    let mut written = 0;
+    let mut left_piece = false;
+    for (((&start_m, &cap_mps), &[sin_alpha, cos_alpha]), slot) in starts_m
+        .iter()
+        .rev()
+        .zip(caps_mps.iter().rev())
+        .zip(slopes.iter().rev())
+        .zip(slots.iter_mut().rev())
+    {
         let cap_sq = cap_mps * cap_mps;
         // On pieces without closed form u > 0 (checked: they start above 0 m/s, and a
         // Taylor step only raises u), so u is speed_sq itself, one operation less on the
@@ -161,12 +171,12 @@ fn run_on_piece<const CLOSED_FORM: bool>(
             || u >= cap_sq
             || (!CLOSED_FORM && !positive)
         {
-            break false;
+            break;
         }
         if !(u >= piece.lower_speed_sq && u < piece.upper_speed_sq) {
-            break true;
+            left_piece = true;
+            break;
         }
-        let [sin_alpha, cos_alpha] = input.slope_sin_cos[segment];
         let road_force_n = input.retardation.road_force_n(sin_alpha, cos_alpha);
         let Some(end) = step_on_piece::<CLOSED_FORM>(
             piece,
@@ -177,44 +187,43 @@ fn run_on_piece<const CLOSED_FORM: bool>(
             end_m - start_m,
             cap_sq,
         ) else {
-            break false;
+            break;
         };
         s.piece_hint = piece_index;
-        s.index = segment;
         s.speed_sq = end.speed_sq;
         s.mode_downstream = end.mode;
-        // `Pass::push`, with the last point and the totals in registers.
+        // `Pass::push`, with the last point and the totals in registers; the step's mode
+        // is never cruise, so the totals always count.
         speed_mps = if CLOSED_FORM {
             larger(end.speed_sq, 0.0)
         } else {
             end.speed_sq
         }
         .sqrt();
-        if s.last_offset_m == start_m && s.last_speed_mps == speed_mps {
-            continue;
+        debug_assert!(s.last_offset_m > start_m);
+        let length_m = s.last_offset_m - start_m;
+        let mean_speed_mps = 0.5 * (speed_mps + s.last_speed_mps);
+        if mean_speed_mps > 0.0 {
+            s.elapsed_s += length_m / mean_speed_mps;
         }
-        if end.mode != ProfileMode::Cruise {
-            let length_m = s.last_offset_m - start_m;
-            let mean_speed_mps = 0.5 * (speed_mps + s.last_speed_mps);
-            if length_m > 0.0 && mean_speed_mps > 0.0 {
-                s.elapsed_s += length_m / mean_speed_mps;
-            }
-            if end.mode == ProfileMode::Brake {
-                s.braking_m += length_m;
-            }
+        if end.mode == ProfileMode::Brake {
+            s.braking_m += length_m;
         }
-        if points.len() == points.capacity() {
-            // As `Pass::push`: grow by a thirty-second.
-            points.reserve_exact(points.capacity() / 32 + 64);
-        }
-        points.push(ProfilePoint {
+        *slot = ProfilePoint {
             offset_m: start_m,
             speed_mps,
             mode: end.mode,
-        });
+        };
+        written += 1;
         s.last_offset_m = start_m;
         s.last_speed_mps = speed_mps;
-    };
+        end_m = start_m;
+    }
+    points.commit_front(written);
+    s.index = index - written;
     *state = s;
     left_piece
 }
+
+#[cfg(test)]
+mod tests;

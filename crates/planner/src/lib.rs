@@ -22,6 +22,7 @@ pub mod integrate;
 pub mod mode;
 pub mod plan;
 pub mod profile;
+pub mod profile_buffer;
 pub mod release;
 pub mod style;
 pub mod synthetic;

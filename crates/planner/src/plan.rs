@@ -142,7 +142,7 @@ impl Planner {
             style: self.style.name.clone(),
             critical_points,
             release_points,
-            profile: pass.points,
+            profile: pass.points.into_vec(),
             cruise_speed_mps,
         }
     }

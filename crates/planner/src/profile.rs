@@ -17,6 +17,7 @@ use crate::deceleration::Retardation;
 use crate::fast_run::{self, RunInput, RunState};
 use crate::integrate::{integrate_backward, Thresholds};
 use crate::mode::ProfileMode;
+use crate::profile_buffer::ProfileBuffer;
 
 /// A point of the profile. Points are in offset order; two points may share an offset
 /// where the profile steps up (the speed allowed downstream is higher: the car may
@@ -76,7 +77,7 @@ pub struct Departure {
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct BackwardPass {
     /// The profile, in offset order.
-    pub points: Vec<ProfilePoint>,
+    pub points: ProfileBuffer,
     /// Release places, in offset order.
     pub departures: Vec<Departure>,
 }
@@ -94,10 +95,7 @@ pub fn backward_pass(
     retardation: &Retardation,
     thresholds: &Thresholds,
 ) -> BackwardPass {
-    let mut pass = BackwardPass {
-        points: Vec::new(),
-        departures: Vec::new(),
-    };
+    let mut pass = BackwardPass::default();
     backward_pass_into(
         &mut pass,
         horizon,
@@ -119,16 +117,35 @@ pub fn backward_pass_into(
     retardation: &Retardation,
     thresholds: &Thresholds,
 ) {
+    backward_pass_with::<true>(
+        out,
+        horizon,
+        cruise_speed_mps,
+        critical_points,
+        retardation,
+        thresholds,
+    );
+}
+
+/// [`backward_pass_into`], with the fast paths (`FAST_PATHS`) or without them: the tests
+/// check that both write the same profile, bit for bit.
+pub(crate) fn backward_pass_with<const FAST_PATHS: bool>(
+    out: &mut BackwardPass,
+    horizon: &Horizon,
+    cruise_speed_mps: &[f64],
+    critical_points: &[CriticalPoint],
+    retardation: &Retardation,
+    thresholds: &Thresholds,
+) {
     let segments = horizon.segments();
     let boundaries_m = horizon.boundaries_m();
     let slope_sin_cos = horizon.slope_sin_cos();
     let mut points = std::mem::take(&mut out.points);
     let mut departures = std::mem::take(&mut out.departures);
-    points.clear();
     departures.clear();
     // One point per segment, up to two per critical point, and a little for mode changes.
     let expected_points = segments.len() + segments.len() / 128 + 2 * critical_points.len() + 64;
-    points.reserve_exact(expected_points);
+    points.reset(expected_points);
     departures.reserve(critical_points.len() + 8);
     let mut pass = Pass {
         points,
@@ -149,7 +166,7 @@ pub fn backward_pass_into(
         // point inside: decelerating already, one step each; or cruising at an envelope
         // that does not rise upstream (not from the horizon's end, which the general path
         // takes).
-        if pass.mode_downstream != ProfileMode::Cruise || index < segments.len() {
+        if FAST_PATHS && (pass.mode_downstream != ProfileMode::Cruise || index < segments.len()) {
             let critical_floor_m = match next_critical {
                 0 => f64::NEG_INFINITY,
                 next => critical_points[next - 1].offset_m,
@@ -209,14 +226,14 @@ pub fn backward_pass_into(
         mut departures,
         ..
     } = pass;
-    // The pass pushed the points last first.
-    points.reverse();
+    // The pass found the departures last first (the points went into their buffer from
+    // its end).
     departures.reverse();
     // A critical point at the very end (the end of the route) leaves a step up to the
     // envelope behind it, which no car drives: drop it.
     if let [.., before, last] = points.as_slice() {
         if before.offset_m == last.offset_m && last.speed_mps > before.speed_mps {
-            points.pop();
+            points.pop_back();
         }
     }
     out.points = points;
@@ -234,7 +251,7 @@ struct TargetMark {
 
 /// The state of the pass between stretches.
 struct Pass {
-    points: Vec<ProfilePoint>,
+    points: ProfileBuffer,
     /// Retardation piece used last (keeps the piece lookup constant-time).
     piece_hint: usize,
     departures: Vec<Departure>,
@@ -255,7 +272,7 @@ impl Pass {
     /// returns the boundary where it stopped and speed^2 there.
     #[inline(always)]
     fn fast_run(&mut self, input: &RunInput<'_>, index: usize, speed_sq: f64) -> (usize, f64) {
-        let Some(last) = self.points.last() else {
+        let Some(last) = self.points.latest() else {
             return (index, speed_sq);
         };
         let mut state = RunState {
@@ -285,7 +302,7 @@ impl Pass {
     #[inline]
     fn push(&mut self, offset_m: f64, speed_sq: f64, mode: ProfileMode) {
         let speed_mps = speed_sq.max(0.0).sqrt();
-        if let Some(last) = self.points.last() {
+        if let Some(last) = self.points.latest() {
             if last.offset_m == offset_m && last.speed_mps == speed_mps {
                 return;
             }
@@ -301,12 +318,7 @@ impl Pass {
                 }
             }
         }
-        if self.points.len() == self.points.capacity() {
-            // Grow by a thirty-second, not the usual doubling: the profile is the pass's
-            // whole working memory (24 bytes per point, about one point per segment).
-            self.points.reserve_exact(self.points.capacity() / 32 + 64);
-        }
-        self.points.push(ProfilePoint {
+        self.points.push_front(ProfilePoint {
             offset_m,
             speed_mps,
             mode,
