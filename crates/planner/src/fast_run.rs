@@ -81,24 +81,56 @@ pub(crate) fn run(input: &RunInput<'_>, points: &mut ProfileBuffer, state: &mut 
 /// Advances `state` (cruising, at a boundary below the horizon's end) upstream while the
 /// envelope does not rise and no critical point is inside: what the general path does
 /// there, the profile at the envelope (a step where it rises downstream), no totals.
+///
+/// Between steps the envelope is constant, and so is the profile: those segments are
+/// written through zipped reversed iterators, as in [`run_on_piece`].
 #[inline(always)]
 pub(crate) fn cruise(input: &RunInput<'_>, points: &mut ProfileBuffer, state: &mut RunState) {
     let mut s = *state;
-    while s.index > 0 {
+    loop {
+        let index = s.index;
+        let speed_mps = larger(s.speed_sq, 0.0).sqrt();
+        let free = points.free_front(index);
+        let free_count = free.len();
+        let slots = &mut free[free_count - index..];
+        let mut written = 0;
+        for ((&start_m, &cap_mps), slot) in input.boundaries_m[..index]
+            .iter()
+            .zip(&input.cruise_speed_mps[..index])
+            .zip(slots)
+            .rev()
+        {
+            // (Not `==`'s negation of `<` and `>`: a NaN must stop the run too.)
+            if input.critical_floor_m >= start_m || cap_mps * cap_mps != s.speed_sq {
+                break;
+            }
+            *slot = ProfilePoint {
+                offset_m: start_m,
+                speed_mps,
+                mode: ProfileMode::Cruise,
+            };
+            written += 1;
+        }
+        points.commit_front(written);
+        s.index = index - written;
+        if written > 0 {
+            s.last_offset_m = input.boundaries_m[s.index];
+            s.last_speed_mps = speed_mps;
+        }
+        if s.index == 0 {
+            break;
+        }
+        // The segment that ended the constant stretch: a step up to its envelope (which
+        // rises going forwards) continues the run; anything else is the general path's.
         let segment = s.index - 1;
         let start_m = input.boundaries_m[segment];
         let cap_mps = input.cruise_speed_mps[segment];
         let cap_sq = cap_mps * cap_mps;
-        // (Not `<`: a NaN must stop the run too.)
-        let at_envelope = s.speed_sq >= cap_sq;
-        if input.critical_floor_m >= start_m || !at_envelope {
+        if input.critical_floor_m >= start_m || !(s.speed_sq > cap_sq) {
             break;
         }
-        if s.speed_sq > cap_sq {
-            // The envelope steps up going forwards: the car arrives at this segment's cruise.
-            let end_m = input.boundaries_m[s.index];
-            push_cruise(points, &mut s, end_m, cap_sq);
-        }
+        let end_m = input.boundaries_m[s.index];
+        push_cruise(points, &mut s, end_m, cap_sq);
         s.speed_sq = cap_sq;
         push_cruise(points, &mut s, start_m, cap_sq);
         s.index = segment;
@@ -142,18 +174,18 @@ fn run_on_piece<const CLOSED_FORM: bool>(
     let starts_m = &input.boundaries_m[..index];
     let caps_mps = &input.cruise_speed_mps[..index];
     let slopes = &input.slope_sin_cos[..index];
-    let slots = points.free_front(index);
+    let free = points.free_front(index);
+    let free_count = free.len();
+    let slots = &mut free[free_count - index..];
     // sqrt(u) of the current boundary: computed once, then the point's speed.
     let mut speed_mps = larger(s.speed_sq, 0.0).sqrt();
     let mut end_m = input.boundaries_m[index];
     let mut written = 0;
     let mut left_piece = false;
-    for (((&start_m, &cap_mps), &[sin_alpha, cos_alpha]), slot) in starts_m
-        .iter()
-        .rev()
-        .zip(caps_mps.iter().rev())
-        .zip(slopes.iter().rev())
-        .zip(slots.iter_mut().rev())
+    // (Zipped forwards, then reversed: one index for all four, the slices being of one
+    // length.)
+    for (((&start_m, &cap_mps), &[sin_alpha, cos_alpha]), slot) in
+        starts_m.iter().zip(caps_mps).zip(slopes).zip(slots).rev()
     {
         let cap_sq = cap_mps * cap_mps;
         // On pieces without closed form u > 0 (checked: they start above 0 m/s, and a

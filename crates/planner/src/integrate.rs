@@ -229,26 +229,45 @@ pub(crate) fn step_on_piece<const CLOSED_FORM: bool>(
     }
     let bound_sq = smaller(piece.upper_speed_sq, cap_speed_sq);
     if CLOSED_FORM {
-        // The commonest case of all, spelt out: free coasting all the way. The same formula
-        // as `closed_form_step`'s free regime; the regime's upper bound is checked as
-        // `d(u_end) <= d_max` (d grows with u), which needs no division.
+        // The common cases spelt out, each with `closed_form_step`'s arithmetic for its
+        // regime (so that the result is the same to the bit): free coasting all the way;
+        // braking all the way (a descent); capped all the way (a climb). Free coasting's
+        // upper bound is checked as `d(u_end) <= d_max` (d grows with u), which needs no
+        // division; where that check and the general one could round differently,
+        // `closed_form_step` below decides.
         let alpha = (road_force_n + piece.constant_force_n) * piece.inverse_mass_per_kg;
         let beta = piece.beta_per_m;
         let deceleration = alpha + beta * u;
-        if deceleration >= thresholds.min_coasting_deceleration_mps2
-            && deceleration <= thresholds.max_deceleration_mps2
-        {
-            let end_sq = if beta > 0.0 {
-                u + deceleration * expm1(2.0 * beta * length_m) * piece.inverse_beta_m
+        if deceleration < thresholds.min_coasting_deceleration_mps2 {
+            let regime_upper_sq = if beta > 0.0 {
+                (thresholds.min_coasting_deceleration_mps2 - alpha) * piece.inverse_beta_m
             } else {
-                u + 2.0 * deceleration * length_m
+                f64::INFINITY
             };
-            if end_sq <= bound_sq && alpha + beta * end_sq <= thresholds.max_deceleration_mps2 {
-                return Some(StretchEnd {
-                    speed_sq: end_sq,
-                    mode: piece.mode,
-                });
-            }
+            let upper_sq = smaller(larger(regime_upper_sq, u), bound_sq);
+            let full_sq = u + 2.0 * thresholds.braking_deceleration_mps2 * length_m;
+            return (full_sq <= upper_sq).then_some(StretchEnd {
+                speed_sq: full_sq,
+                mode: ProfileMode::Brake,
+            });
+        }
+        if deceleration > thresholds.max_deceleration_mps2 {
+            let full_sq = u + 2.0 * thresholds.max_deceleration_mps2 * length_m;
+            return (full_sq <= bound_sq).then_some(StretchEnd {
+                speed_sq: full_sq,
+                mode: piece.mode,
+            });
+        }
+        let end_sq = if beta > 0.0 {
+            u + deceleration * expm1(2.0 * beta * length_m) * piece.inverse_beta_m
+        } else {
+            u + 2.0 * deceleration * length_m
+        };
+        if end_sq <= bound_sq && alpha + beta * end_sq <= thresholds.max_deceleration_mps2 {
+            return Some(StretchEnd {
+                speed_sq: end_sq,
+                mode: piece.mode,
+            });
         }
     }
     let step = if CLOSED_FORM {
