@@ -36,13 +36,16 @@ fn main() {
             Err(error) => return eprintln!("{error}"),
         };
         let mut buffers = BackwardPass::default();
-        let mut best_s = f64::INFINITY;
+        let mut times_s = Vec::with_capacity(repetitions);
         let mut releases = 0;
         for _ in 0..repetitions {
             let start = Instant::now();
             releases = synthetic.plan_into(&planner, &mut buffers).len();
-            best_s = best_s.min(start.elapsed().as_secs_f64());
+            times_s.push(start.elapsed().as_secs_f64());
         }
+        times_s.sort_by(f64::total_cmp);
+        let best_s = times_s.first().copied().unwrap_or(f64::NAN);
+        let median_s = times_s.get(times_s.len() / 2).copied().unwrap_or(f64::NAN);
         let cruise = buffers
             .points
             .as_slice()
@@ -50,9 +53,10 @@ fn main() {
             .filter(|point| point.mode == ProfileMode::Cruise)
             .count();
         println!(
-            "{:<18} best of {repetitions}: {:7.2} ms  ({} points, {cruise} cruise; {releases} release points)",
+            "{:<18} best of {repetitions}: {:7.2} ms, median {:7.2} ms  ({} points, {cruise} cruise; {releases} release points)",
             model.name(),
             best_s * 1e3,
+            median_s * 1e3,
             buffers.points.len()
         );
     }

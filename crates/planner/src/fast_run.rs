@@ -182,30 +182,28 @@ fn run_on_piece<const CLOSED_FORM: bool>(
     let mut end_m = input.boundaries_m[index];
     let mut written = 0;
     let mut left_piece = false;
+    // On pieces without closed form u > 0 (checked here once: every step only raises u),
+    // so u is speed_sq itself, one operation less on the loop-carried chain. (Not
+    // `u <= 0`: a NaN must stop the run too.)
+    if !CLOSED_FORM && !(s.speed_sq > 0.0) {
+        return false;
+    }
     // (Zipped forwards, then reversed: one index for all four, the slices being of one
     // length.)
     for (((&start_m, &cap_mps), &[sin_alpha, cos_alpha]), slot) in
         starts_m.iter().zip(caps_mps).zip(slopes).zip(slots).rev()
     {
         let cap_sq = cap_mps * cap_mps;
-        // On pieces without closed form u > 0 (checked: they start above 0 m/s, and a
-        // Taylor step only raises u), so u is speed_sq itself, one operation less on the
-        // loop-carried chain.
         let u = if CLOSED_FORM {
             larger(s.speed_sq, 0.0)
         } else {
             s.speed_sq
         };
-        // (Not `u <= 0`: a NaN must stop the run too.)
-        let positive = u > 0.0;
-        if input.critical_floor_m >= start_m
-            || s.speed_sq >= cap_sq
-            || u >= cap_sq
-            || (!CLOSED_FORM && !positive)
-        {
+        if input.critical_floor_m >= start_m || s.speed_sq >= cap_sq || u >= cap_sq {
             break;
         }
-        if !(u >= piece.lower_speed_sq && u < piece.upper_speed_sq) {
+        // (`run` found u on the piece, and u only grows: only the upper bound can be left.)
+        if !(u < piece.upper_speed_sq) {
             left_piece = true;
             break;
         }
@@ -235,7 +233,9 @@ fn run_on_piece<const CLOSED_FORM: bool>(
         debug_assert!(s.last_offset_m > start_m);
         let length_m = s.last_offset_m - start_m;
         let mean_speed_mps = 0.5 * (speed_mps + s.last_speed_mps);
-        if mean_speed_mps > 0.0 {
+        // (`Pass::push` adds nothing for a zero mean speed; off closed form the speeds are
+        // positive.)
+        if !CLOSED_FORM || mean_speed_mps > 0.0 {
             s.elapsed_s += length_m / mean_speed_mps;
         }
         if end.mode == ProfileMode::Brake {
