@@ -184,10 +184,16 @@ fn run_on_piece<const CLOSED_FORM: bool>(
     let mut left_piece = false;
     // On pieces without closed form u > 0 (checked here once: every step only raises u),
     // so u is speed_sq itself, one operation less on the loop-carried chain. (Not
-    // `u <= 0`: a NaN must stop the run too.)
-    if !CLOSED_FORM && !(s.speed_sq > 0.0) {
+    // `u <= 0`: a NaN must stop the run too.) The last point written is the boundary's
+    // own (its offset and speed are `end_m` and `speed_mps`, then each segment's start):
+    // the loop keeps one copy of each; anything else is the general path's.
+    if (!CLOSED_FORM && !(s.speed_sq > 0.0))
+        || s.last_offset_m != end_m
+        || s.last_speed_mps != speed_mps
+    {
         return false;
     }
+    let (mut elapsed_s, mut braking_m) = (s.elapsed_s, s.braking_m);
     // (Zipped forwards, then reversed: one index for all four, the slices being of one
     // length.)
     for (((&start_m, &cap_mps), &[sin_alpha, cos_alpha]), slot) in
@@ -219,40 +225,44 @@ fn run_on_piece<const CLOSED_FORM: bool>(
         ) else {
             break;
         };
-        s.piece_hint = piece_index;
         s.speed_sq = end.speed_sq;
         s.mode_downstream = end.mode;
         // `Pass::push`, with the last point and the totals in registers; the step's mode
         // is never cruise, so the totals always count.
-        speed_mps = if CLOSED_FORM {
+        let start_speed_mps = if CLOSED_FORM {
             larger(end.speed_sq, 0.0)
         } else {
             end.speed_sq
         }
         .sqrt();
-        debug_assert!(s.last_offset_m > start_m);
-        let length_m = s.last_offset_m - start_m;
-        let mean_speed_mps = 0.5 * (speed_mps + s.last_speed_mps);
+        let length_m = end_m - start_m;
+        let mean_speed_mps = 0.5 * (start_speed_mps + speed_mps);
         // (`Pass::push` adds nothing for a zero mean speed; off closed form the speeds are
         // positive.)
         if !CLOSED_FORM || mean_speed_mps > 0.0 {
-            s.elapsed_s += length_m / mean_speed_mps;
+            elapsed_s += length_m / mean_speed_mps;
         }
         if end.mode == ProfileMode::Brake {
-            s.braking_m += length_m;
+            braking_m += length_m;
         }
         *slot = ProfilePoint {
             offset_m: start_m,
-            speed_mps,
+            speed_mps: start_speed_mps,
             mode: end.mode,
         };
         written += 1;
-        s.last_offset_m = start_m;
-        s.last_speed_mps = speed_mps;
+        speed_mps = start_speed_mps;
         end_m = start_m;
     }
     points.commit_front(written);
+    if written > 0 {
+        s.piece_hint = piece_index;
+    }
     s.index = index - written;
+    s.last_offset_m = end_m;
+    s.last_speed_mps = speed_mps;
+    s.elapsed_s = elapsed_s;
+    s.braking_m = braking_m;
     *state = s;
     left_piece
 }
