@@ -126,7 +126,9 @@ pub(crate) fn cruise(input: &RunInput<'_>, points: &mut ProfileBuffer, state: &m
         let start_m = input.boundaries_m[segment];
         let cap_mps = input.cruise_speed_mps[segment];
         let cap_sq = cap_mps * cap_mps;
-        if input.critical_floor_m >= start_m || !(s.speed_sq > cap_sq) {
+        // (Named, not `!(a > b)` inline: a NaN must stop the run too.)
+        let steps_up = s.speed_sq > cap_sq;
+        if input.critical_floor_m >= start_m || !steps_up {
             break;
         }
         let end_m = input.boundaries_m[s.index];
@@ -187,10 +189,8 @@ fn run_on_piece<const CLOSED_FORM: bool>(
     // `u <= 0`: a NaN must stop the run too.) The last point written is the boundary's
     // own (its offset and speed are `end_m` and `speed_mps`, then each segment's start):
     // the loop keeps one copy of each; anything else is the general path's.
-    if (!CLOSED_FORM && !(s.speed_sq > 0.0))
-        || s.last_offset_m != end_m
-        || s.last_speed_mps != speed_mps
-    {
+    let positive = s.speed_sq > 0.0;
+    if (!CLOSED_FORM && !positive) || s.last_offset_m != end_m || s.last_speed_mps != speed_mps {
         return false;
     }
     let (mut elapsed_s, mut braking_m) = (s.elapsed_s, s.braking_m);
@@ -209,7 +209,8 @@ fn run_on_piece<const CLOSED_FORM: bool>(
             break;
         }
         // (`run` found u on the piece, and u only grows: only the upper bound can be left.)
-        if !(u < piece.upper_speed_sq) {
+        let below_upper = u < piece.upper_speed_sq;
+        if !below_upper {
             left_piece = true;
             break;
         }
