@@ -20,9 +20,9 @@ use rtdas_horizon::units::kmh_to_mps;
 use rtdas_planner::drive::{advised_drive, DriveSample, DriveSettings};
 
 use crate::adasis_command::ByteOrderArg;
-use crate::cli::{CoastModeArg, RegenModelArg};
 use crate::horizon_source::{self, MapArgs};
 use crate::load;
+use crate::planner_options::PlannerOptions;
 
 /// CAN identifier schemes (clap mirror of the provider's [`CanIds`] presets).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
@@ -46,15 +46,9 @@ pub struct EncodeArgs {
     /// Drive the advised speed of this vehicle (TOML): the plan's profile.
     #[arg(long, value_name = "FILE", required_unless_present = "speed_kmh")]
     pub vehicle: Option<PathBuf>,
-    /// Driver style of the plan: eco, normal, sporty, or a style TOML file.
-    #[arg(long, value_name = "STYLE", default_value = "normal")]
-    pub style: String,
-    /// Hybrids: regenerative deceleration model of the plan.
-    #[arg(long, value_enum, default_value = "exact")]
-    pub regen_model: RegenModelArg,
-    /// Conventional cars: how the plan's car coasts.
-    #[arg(long, value_enum, default_value = "neutral")]
-    pub coast_mode: CoastModeArg,
+    /// Driver style and deceleration model.
+    #[command(flatten)]
+    pub planner: PlannerOptions,
     /// Drive at this constant speed instead of a vehicle's advised speed, km/h.
     #[arg(long, value_name = "KMH", conflicts_with = "vehicle")]
     pub speed_kmh: Option<f64>,
@@ -177,13 +171,7 @@ fn drive(args: &EncodeArgs, horizon: &rtdas_horizon::Horizon) -> Result<Vec<Driv
             args.acceleration_mps2
         );
     }
-    let vehicle = load::vehicle(vehicle_path)?;
-    let planner = load::planner(
-        &vehicle,
-        &args.style,
-        args.coast_mode.into(),
-        args.regen_model.into(),
-    )?;
+    let (_, planner) = args.planner.vehicle_and_planner(vehicle_path)?;
     let plan = planner.plan(horizon);
     Ok(advised_drive(
         &plan,

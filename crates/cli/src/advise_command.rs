@@ -22,8 +22,7 @@ use rtdas_adasis::Frame;
 use rtdas_advisor::{Advisor, AdvisorSettings, Advisory, CanAdvisor};
 
 use crate::adasis_command::{id_filter, ByteOrderArg};
-use crate::cli::{CoastModeArg, RegenModelArg};
-use crate::load;
+use crate::planner_options::PlannerOptions;
 
 /// Period of the advisor's ticks, s.
 const TICK_S: f64 = 0.1;
@@ -42,16 +41,9 @@ pub struct AdviseArgs {
     /// Vehicle file (TOML): its own deceleration profile.
     #[arg(long, value_name = "FILE")]
     pub vehicle: PathBuf,
-    /// Driver style: eco, normal, sporty, or a style TOML file (its reaction time is the
-    /// trigger's lead).
-    #[arg(long, value_name = "STYLE", default_value = "normal")]
-    pub style: String,
-    /// Hybrids: regenerative deceleration model.
-    #[arg(long, value_enum, default_value = "exact")]
-    pub regen_model: RegenModelArg,
-    /// Conventional cars: how the car coasts with the pedal released.
-    #[arg(long, value_enum, default_value = "neutral")]
-    pub coast_mode: CoastModeArg,
+    /// Driver style and deceleration model.
+    #[command(flatten)]
+    pub planner: PlannerOptions,
     /// Byte order of the ADASIS payloads on this bus.
     #[arg(long, value_enum)]
     pub byte_order: Option<ByteOrderArg>,
@@ -139,13 +131,7 @@ fn print(out: &mut impl Write, advisory: &Advisory) -> Result<()> {
 
 /// The vehicle's planner, the advisor and the reconstructor, from the arguments.
 fn can_advisor(args: &AdviseArgs) -> Result<CanAdvisor> {
-    let vehicle = load::vehicle(&args.vehicle)?;
-    let planner = load::planner(
-        &vehicle,
-        &args.style,
-        args.coast_mode.into(),
-        args.regen_model.into(),
-    )?;
+    let (_, planner) = args.planner.vehicle_and_planner(&args.vehicle)?;
     let settings = AdvisorSettings {
         preview_s: args.preview_s,
         ..AdvisorSettings::default()

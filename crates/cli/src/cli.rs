@@ -12,6 +12,7 @@ use crate::cycle_command::CycleArgs;
 use crate::dashboard_command::DashboardArgs;
 use crate::demo_command::DemoArgs;
 use crate::horizon_source::MapArgs;
+use crate::planner_options::PlannerOptions;
 use crate::simulate_command::SimulateArgs;
 
 /// rtdas: Real-Time Driver Advisory System for fuel economy.
@@ -177,15 +178,9 @@ pub struct PlanArgs {
     /// Vehicle file (TOML, format rtdas-vehicle version 1), e.g. vehicles/ice-compact.toml.
     #[arg(long, value_name = "FILE")]
     pub vehicle: PathBuf,
-    /// Driver style: eco, normal, sporty, or a style TOML file.
-    #[arg(long, value_name = "STYLE", default_value = "normal")]
-    pub style: String,
-    /// Hybrids: regenerative deceleration model.
-    #[arg(long, value_enum, default_value = "exact")]
-    pub regen_model: RegenModelArg,
-    /// Conventional cars: how the car coasts with the pedal released.
-    #[arg(long, value_enum, default_value = "neutral")]
-    pub coast_mode: CoastModeArg,
+    /// Driver style and deceleration model.
+    #[command(flatten)]
+    pub planner: PlannerOptions,
     /// Output format on standard output.
     #[arg(long, value_enum, default_value = "table")]
     pub format: PlanFormat,

@@ -19,9 +19,9 @@ use rtdas_dashboard::{
     ParsedReplay, Replay, ReplaySource,
 };
 
-use crate::cli::{CoastModeArg, RegenModelArg};
 use crate::horizon_source::{self, MapArgs};
 use crate::load;
+use crate::planner_options::PlannerOptions;
 
 /// Arguments of `dashboard`.
 #[derive(Debug, Args)]
@@ -38,15 +38,9 @@ pub struct DashboardArgs {
     /// Vehicle file (TOML) driving the route.
     #[arg(long, value_name = "FILE", default_value = "vehicles/ice-compact.toml")]
     pub vehicle: PathBuf,
-    /// Driver style: eco, normal, sporty, or a style TOML file.
-    #[arg(long, value_name = "STYLE", default_value = "normal")]
-    pub style: String,
-    /// Hybrids: regenerative deceleration model.
-    #[arg(long, value_enum, default_value = "exact")]
-    pub regen_model: RegenModelArg,
-    /// Conventional cars: how the car coasts with the pedal released.
-    #[arg(long, value_enum, default_value = "neutral")]
-    pub coast_mode: CoastModeArg,
+    /// Driver style and deceleration model.
+    #[command(flatten)]
+    pub planner: PlannerOptions,
     /// The advisor announces a release point this many seconds of driving ahead.
     #[arg(long, value_name = "SECONDS", default_value_t = AdvisorSettings::default().preview_s)]
     pub preview_s: f64,
@@ -134,13 +128,7 @@ fn built_replay(args: &DashboardArgs) -> Result<(String, Replay)> {
             (path.unwrap_or_default(), None)
         }
     };
-    let vehicle = load::vehicle(&args.vehicle)?;
-    let planner = load::planner(
-        &vehicle,
-        &args.style,
-        args.coast_mode.into(),
-        args.regen_model.into(),
-    )?;
+    let (vehicle, planner) = args.planner.vehicle_and_planner(&args.vehicle)?;
     let settings = BuildSettings {
         advisor: AdvisorSettings {
             preview_s: args.preview_s,

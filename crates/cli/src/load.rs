@@ -6,7 +6,6 @@ use std::path::Path;
 use anyhow::{Context, Result};
 use rtdas_horizon::Horizon;
 use rtdas_planner::style::DriverStyle;
-use rtdas_planner::{CoastMode, DecelerationModelKind, Planner, RegenModel};
 use rtdas_simulator::TimeCycle;
 use rtdas_vehicle::Vehicle;
 
@@ -67,17 +66,4 @@ pub fn cycle(path: &Path) -> Result<TimeCycle> {
     let (cycle, _) = TimeCycle::from_csv_str(&text)
         .with_context(|| format!("invalid cycle file {}", path.display()))?;
     Ok(cycle)
-}
-
-/// The planner of `vehicle` with a style (built-in name or file) and the model options: the
-/// coasting mode for a conventional car, the regeneration model for a hybrid.
-pub fn planner(
-    vehicle: &Vehicle,
-    style: &str,
-    coast_mode: CoastMode,
-    regen_model: RegenModel,
-) -> Result<Planner> {
-    let style = self::style(style)?;
-    let model = DecelerationModelKind::for_vehicle(vehicle, coast_mode, regen_model);
-    Planner::new(vehicle, style, model).context("cannot plan with this vehicle and style")
 }

@@ -15,6 +15,7 @@ mod geojson;
 mod horizon_source;
 mod load;
 mod plan_command;
+mod planner_options;
 mod plot_profile;
 mod plot_vehicle;
 mod route_command;

@@ -11,7 +11,6 @@ use serde::Serialize;
 use crate::cli::{PlanArgs, PlanFormat};
 use crate::geojson;
 use crate::horizon_source;
-use crate::load;
 use crate::plot_profile;
 use crate::table::Table;
 
@@ -27,13 +26,7 @@ struct PlanOutput<'a> {
 /// Runs `rtdas plan`.
 pub fn run(args: &PlanArgs) -> Result<()> {
     let (horizon, routed) = horizon_source::horizon(args.horizon.as_deref(), &args.map)?;
-    let vehicle = load::vehicle(&args.vehicle)?;
-    let planner = load::planner(
-        &vehicle,
-        &args.style,
-        args.coast_mode.into(),
-        args.regen_model.into(),
-    )?;
+    let (vehicle, planner) = args.planner.vehicle_and_planner(&args.vehicle)?;
     let plan = planner.plan(&horizon);
     if let Some(path) = &args.plot {
         plot_profile::draw(path, &horizon, &plan, &vehicle.name)
