@@ -17,7 +17,8 @@ use crate::load;
 /// default or an alternative in others.
 #[derive(Debug, Args)]
 pub struct PlannerOptions {
-    /// Driver style: eco, normal, sporty, or a style TOML file.
+    /// Driver style: eco, normal, sporty, or a style TOML file (comfort thresholds, and the
+    /// reaction time by which advice leads each release point).
     #[arg(long, value_name = "STYLE", default_value = "normal")]
     pub style: String,
     /// Hybrids: regenerative deceleration model.
