@@ -49,7 +49,7 @@ pub enum FastSimError {
 }
 
 /// What a FASTSim-conventions run reports (energies in J, over the whole cycle).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct FastSimReport {
     /// Distance, m (the sum of `vbar dt`).
     pub distance_m: f64,
@@ -127,18 +127,8 @@ impl FastSimVehicle {
         let g = FASTSIM_GRAVITY_MPS2;
         let m = self.mass_kg;
         let mut report = FastSimReport {
-            distance_m: 0.0,
             time_s: cycle.duration_s(),
-            fuel: FuelFigures::new(0.0, &self.fuel, 0.0),
-            positive_wheel_energy_j: 0.0,
-            negative_wheel_energy_j: 0.0,
-            drag_energy_j: 0.0,
-            rolling_energy_j: 0.0,
-            ascent_energy_j: 0.0,
-            kinetic_energy_change_j: 0.0,
-            engine_output_energy_j: 0.0,
-            auxiliary_energy_j: 0.0,
-            power_limited_steps: 0,
+            ..FastSimReport::default()
         };
         let mut fuel_j = 0.0;
         for i in 1..cycle.len() {

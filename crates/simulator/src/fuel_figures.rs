@@ -10,7 +10,7 @@ pub const GALLON_GASOLINE_EQUIVALENT_J: f64 = 33.7 * 3.6e6;
 pub const METRES_PER_MILE: f64 = 1609.344;
 
 /// Fuel burnt over a trip, in several units.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize)]
 pub struct FuelFigures {
     /// Fuel energy (lower heating value), J.
     pub fuel_j: f64,

@@ -83,6 +83,15 @@ impl PowertrainModel {
         }
     }
 
+    /// A hybrid's fuel per joule of chemical energy taken out of its battery (the
+    /// state-of-charge correction's factor), `None` for a conventional car.
+    pub fn fuel_per_chemical_j(&self) -> Option<f64> {
+        match self {
+            PowertrainModel::Conventional(_) => None,
+            PowertrainModel::ParallelHybrid(hybrid) => Some(hybrid.fuel_per_chemical_j()),
+        }
+    }
+
     /// Whether the brake pedal regenerates first (a hybrid).
     pub fn regenerates(&self) -> bool {
         matches!(self, PowertrainModel::ParallelHybrid(_))

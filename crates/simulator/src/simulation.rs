@@ -258,8 +258,11 @@ impl<'r, D: Driver> Simulation<'r, D> {
             },
             last_accelerator: 0.0,
             totals: Totals {
-                initial_state_of_charge: powertrain_soc,
-                final_state_of_charge: powertrain_soc,
+                summed: SimulationReport {
+                    initial_state_of_charge: powertrain_soc,
+                    final_state_of_charge: powertrain_soc,
+                    ..SimulationReport::default()
+                },
                 ..Totals::default()
             },
         })
@@ -297,15 +300,8 @@ impl<'r, D: Driver> Simulation<'r, D> {
 
     /// The report of the run so far.
     pub fn report(&self) -> SimulationReport {
-        let mut report = self.totals.report(&self.fuel);
-        if let PowertrainModel::ParallelHybrid(hybrid) = &self.powertrain {
-            report.correct_for_state_of_charge(
-                self.totals.chemical_energy_j,
-                hybrid.fuel_per_chemical_j(),
-                &self.fuel,
-            );
-        }
-        report
+        self.totals
+            .report(&self.fuel, self.powertrain.fuel_per_chemical_j())
     }
 
     /// What the driver perceives now.
@@ -416,44 +412,45 @@ impl<'r, D: Driver> Simulation<'r, D> {
         let state_of_charge = self.powertrain.state_of_charge();
         let totals = &mut self.totals;
         totals.add_electrical(&electrical, state_of_charge);
+        let summed = &mut totals.summed;
         let moving = advance_m > 0.0;
-        totals.steps += 1;
-        totals.time_s = end.time_s;
-        totals.distance_m += advance_m;
+        summed.steps += 1;
+        summed.time_s = end.time_s;
+        summed.distance_m += advance_m;
         totals.fuel_j += output.fuel_power_w * dt;
         let wheel_work_j =
             (output.wheel_force_n - if moving { brake_force_n } else { 0.0 }) * advance_m;
         if wheel_work_j > 0.0 {
-            totals.positive_wheel_energy_j += wheel_work_j;
+            summed.positive_wheel_energy_j += wheel_work_j;
         } else {
-            totals.negative_wheel_energy_j += wheel_work_j;
+            summed.negative_wheel_energy_j += wheel_work_j;
         }
-        totals.drag_energy_j += drag_n * advance_m;
-        totals.rolling_energy_j += loads.rolling_n(road) * advance_m;
-        totals.ascent_energy_j += loads.grade_n(road) * advance_m;
+        summed.drag_energy_j += drag_n * advance_m;
+        summed.rolling_energy_j += loads.rolling_n(road) * advance_m;
+        summed.ascent_energy_j += loads.grade_n(road) * advance_m;
         if moving {
-            totals.friction_brake_energy_j += brake_force_n * advance_m;
-            totals.regenerative_braking_energy_j += output.regen_force_n * advance_m;
+            summed.friction_brake_energy_j += brake_force_n * advance_m;
+            summed.regenerative_braking_energy_j += output.regen_force_n * advance_m;
             if brake_force_n > 0.0 {
-                totals.braking_time_s += dt;
+                summed.braking_time_s += dt;
             }
         }
-        totals.driveline_loss_j += output.driveline_loss_w.max(0.0) * dt;
+        summed.driveline_loss_j += output.driveline_loss_w.max(0.0) * dt;
         match output.clutch {
-            _ if !output.engine_on => totals.engine_off_time_s += dt,
-            Clutch::Open => totals.idle_time_s += dt,
-            _ if output.fuel_cut => totals.fuel_cut_time_s += dt,
+            _ if !output.engine_on => summed.engine_off_time_s += dt,
+            Clutch::Open => summed.idle_time_s += dt,
+            _ if output.fuel_cut => summed.fuel_cut_time_s += dt,
             _ => {}
         }
         if self.powertrain.gear() != gear_before {
-            totals.gear_shifts += 1;
+            summed.gear_shifts += 1;
         }
         let acceleration_mps2 = (v1 - v0) / dt;
-        totals.max_deceleration_mps2 = totals.max_deceleration_mps2.max(-acceleration_mps2);
+        summed.max_deceleration_mps2 = summed.max_deceleration_mps2.max(-acceleration_mps2);
         if let Some(target_mps) = pedals.target_speed_mps {
             let error_mps = target_mps - v0;
             totals.speed_error_sq_sum += error_mps * error_mps;
-            totals.max_speed_error_mps = totals.max_speed_error_mps.max(error_mps.abs());
+            summed.max_speed_error_mps = summed.max_speed_error_mps.max(error_mps.abs());
             totals.tracked_steps += 1;
         }
         StepRecord {

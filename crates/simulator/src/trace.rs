@@ -73,7 +73,7 @@ impl TraceSample {
             brake: record.pedals.brake,
             gear: record.powertrain.gear,
             fuel_j: totals.fuel_j,
-            friction_brake_energy_j: totals.friction_brake_energy_j,
+            friction_brake_energy_j: totals.summed.friction_brake_energy_j,
             state_of_charge: record.state_of_charge,
             battery_power_w: record.electrical.terminal_j
                 / (record.end.time_s - record.start.time_s),
