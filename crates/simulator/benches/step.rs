@@ -8,7 +8,6 @@
 #![allow(missing_docs)] // criterion's macros generate undocumented items
 
 use std::hint::black_box;
-use std::path::PathBuf;
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use rtdas_horizon::Horizon;
@@ -16,14 +15,11 @@ use rtdas_simulator::{
     cycle_horizon, CycleReplay, FastSimVehicle, PidDriver, PidGains, Road, Simulation,
     SimulationSettings, TimeCycle,
 };
-use rtdas_vehicle::Vehicle;
 
-fn repo_file(relative: &str) -> String {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .join(relative);
-    std::fs::read_to_string(&path).unwrap_or_else(|error| panic!("{}: {error}", path.display()))
-}
+#[path = "../tests/support/mod.rs"]
+mod support;
+
+use support::{cycle, vehicle};
 
 fn bench_group(
     c: &mut Criterion,
@@ -34,8 +30,7 @@ fn bench_group(
 ) {
     let mut group = c.benchmark_group(group_name);
     for &(vehicle_name, dt) in cases {
-        let vehicle = Vehicle::from_toml_str(&repo_file(&format!("vehicles/{vehicle_name}.toml")))
-            .expect("vehicle");
+        let vehicle = vehicle(vehicle_name);
         let settings = SimulationSettings {
             time_step_s: dt,
             ..SimulationSettings::default()
@@ -59,7 +54,7 @@ fn bench_group(
 }
 
 fn bench_steps(c: &mut Criterion) {
-    let (cycle, _) = TimeCycle::from_csv_str(&repo_file("data/cycles/udds.csv")).expect("udds");
+    let cycle = cycle("udds");
     let horizon = cycle_horizon(&cycle, 1000.0).expect("road");
     for (group_name, cases) in [
         (
@@ -77,8 +72,7 @@ fn bench_steps(c: &mut Criterion) {
     ] {
         bench_group(c, group_name, cases, &cycle, &horizon);
     }
-    let fusion = Vehicle::from_toml_str(&repo_file("vehicles/fastsim-2012-ford-fusion.toml"))
-        .expect("vehicle");
+    let fusion = vehicle("fastsim-2012-ford-fusion");
     let fastsim = FastSimVehicle::new(&fusion).expect("power fraction");
     let mut group = c.benchmark_group("fastsim_conventions");
     group.throughput(Throughput::Elements(cycle.len() as u64 - 1));

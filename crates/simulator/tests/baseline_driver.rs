@@ -3,29 +3,14 @@
 //! the PID driver, the car passes each critical point near its critical speed, stops at
 //! every stop and never brakes harder than the human rate allows.
 
-use std::path::PathBuf;
+mod support;
 
-use rtdas_horizon::Horizon;
 use rtdas_planner::critical_points::find_critical_points;
 use rtdas_planner::envelope::SpeedEnvelope;
 use rtdas_planner::style::DriverStyle;
-use rtdas_simulator::{
-    human_trace, HumanDriverSettings, PidDriver, PidGains, Road, Simulation, SimulationSettings,
-    StopSettings, TraceFollower,
-};
-use rtdas_vehicle::Vehicle;
+use rtdas_simulator::{human_trace, HumanDriverSettings, StopSettings};
 
-fn repo_file(relative: &str) -> String {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .join(relative);
-    std::fs::read_to_string(&path).unwrap_or_else(|error| panic!("{}: {error}", path.display()))
-}
-
-fn horizon(name: &str) -> Horizon {
-    Horizon::from_json_str(&repo_file(&format!("test-data/horizons/{name}.json")))
-        .expect("corpus horizon")
-}
+use support::{default_simulation, horizon, trace_driver, vehicle};
 
 const HORIZONS: [&str; 2] = ["mountain-road", "town-and-motorway"];
 
@@ -76,23 +61,13 @@ fn the_trace_keeps_envelope_critical_speeds_and_rates() {
 fn closed_loop_the_human_driver_meets_the_critical_points() {
     let settings = HumanDriverSettings::default();
     let style = DriverStyle::normal();
-    let golf = Vehicle::from_toml_str(&repo_file("vehicles/ice-compact.toml")).expect("vehicle");
+    let golf = vehicle("ice-compact");
     for name in HORIZONS {
         let horizon = horizon(name);
         let trace = human_trace(&horizon, &style, &settings).expect("trace");
         let envelope = SpeedEnvelope::build(&horizon, &style);
         let critical = find_critical_points(&horizon, &style, &envelope);
-        let driver = PidDriver::new(
-            TraceFollower::new(&trace, StopSettings::default()),
-            PidGains::default(),
-        );
-        let mut simulation = Simulation::new(
-            &golf,
-            Road::new(&horizon),
-            driver,
-            SimulationSettings::default(),
-        )
-        .expect("settings");
+        let mut simulation = default_simulation(&golf, &horizon, trace_driver(&trace));
         let mut next = 0;
         let mut worst_excess_mps = f64::NEG_INFINITY;
         while !simulation.finished() && simulation.state().time_s < 3600.0 {

@@ -4,32 +4,20 @@
 //! slow-downs within 1 km/h, decelerations within the limit; the conventional car saves
 //! fuel, the hybrid (whose baseline already regenerates the cycle's braking) next to none.
 
-use std::path::PathBuf;
+mod support;
 
 use rtdas_planner::style::DriverStyle;
 use rtdas_planner::CoastMode;
-use rtdas_simulator::{ComparisonSettings, StopSettings, TimeCycle};
-use rtdas_vehicle::Vehicle;
+use rtdas_simulator::{ComparisonSettings, StopSettings};
 
-fn repo_file(relative: &str) -> String {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .join(relative);
-    std::fs::read_to_string(&path).unwrap_or_else(|error| panic!("{}: {error}", path.display()))
-}
-
-fn vehicle(name: &str) -> Vehicle {
-    Vehicle::from_toml_str(&repo_file(&format!("vehicles/{name}.toml"))).expect("vehicle")
-}
+use support::{cycle, vehicle};
 
 #[test]
 fn udds_and_hwfet_with_and_without_the_advice_as_distance_traces() {
     let golf = vehicle("ice-compact");
     let hybrid = vehicle("hybrid-thesis");
     for cycle_name in ["udds", "hwfet"] {
-        let (cycle, _) =
-            TimeCycle::from_csv_str(&repo_file(&format!("data/cycles/{cycle_name}.csv")))
-                .expect("cycle");
+        let cycle = cycle(cycle_name);
         for (vehicle, coast_mode) in [
             (&golf, CoastMode::Neutral),
             (&golf, CoastMode::InGear),

@@ -1,19 +1,14 @@
 //! Drive cycles: the shipped FASTSim files, strict errors, and the time-to-distance
 //! conversion checked by round trips.
 
-use std::path::PathBuf;
+mod support;
 
 use proptest::prelude::*;
 use rtdas_simulator::{
     CycleLayout, CycleLocation, CycleProblem, CycleSample, DistanceTrace, TimeCycle,
 };
 
-fn repo_file(relative: &str) -> String {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .join(relative);
-    std::fs::read_to_string(&path).unwrap_or_else(|error| panic!("{}: {error}", path.display()))
-}
+use support::{cycle, repo_file};
 
 #[test]
 fn shipped_cycles_load_with_their_documented_length() {
@@ -170,7 +165,7 @@ fn bad_cycles_are_rejected_with_line_column_and_value() {
 
 #[test]
 fn udds_as_a_distance_trace_keeps_length_duration_and_stops() {
-    let (cycle, _) = TimeCycle::from_csv_str(&repo_file("data/cycles/udds.csv")).expect("udds");
+    let cycle = cycle("udds");
     let trace = DistanceTrace::from_time_cycle(&cycle).expect("udds moves");
     assert!((trace.length_m() - cycle.distance_m()).abs() < 1e-9);
     assert!(

@@ -1,21 +1,15 @@
 //! FASTSim 3.1 parity: the 2012 Ford Fusion on UDDS and HWFET with FASTSim's conventions
 //! matches every figure of `shared/reference/fastsim-parity.md` within 0.1 %.
 
-use std::path::PathBuf;
+mod support;
 
 use rtdas_simulator::{CycleLayout, FastSimError, FastSimReport, FastSimVehicle, TimeCycle};
 use rtdas_vehicle::Vehicle;
 
-fn repo_file(relative: &str) -> String {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .join(relative);
-    std::fs::read_to_string(&path).unwrap_or_else(|error| panic!("{}: {error}", path.display()))
-}
+use support::{repo_file, vehicle};
 
 fn fusion() -> Vehicle {
-    Vehicle::from_toml_str(&repo_file("vehicles/fastsim-2012-ford-fusion.toml"))
-        .expect("shipped vehicle")
+    vehicle("fastsim-2012-ford-fusion")
 }
 
 fn cycle(name: &str) -> TimeCycle {
@@ -125,8 +119,7 @@ fn fusion_matches_fastsim_on_udds_and_hwfet() {
 
 #[test]
 fn fastsim_mode_needs_a_power_fraction_engine() {
-    let golf =
-        Vehicle::from_toml_str(&repo_file("vehicles/ice-compact.toml")).expect("shipped vehicle");
+    let golf = vehicle("ice-compact");
     let error = FastSimVehicle::new(&golf).expect_err("Willans engine");
     assert!(matches!(error, FastSimError::FuelModel { .. }));
     assert!(error.to_string().contains("power_fraction"), "{error}");

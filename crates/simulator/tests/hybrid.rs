@@ -3,7 +3,7 @@
 //! `sqrt(2 a s)`, the energy management's settings, and RTDAS mode in closed loop on the
 //! corpus horizons (the bundled routes: `crates/cli/tests/simulate.rs`).
 
-use std::path::PathBuf;
+mod support;
 
 use rtdas_horizon::units::STANDARD_GRAVITY_MPS2;
 use rtdas_horizon::{Horizon, PointFeature, PointKind, Segment};
@@ -12,20 +12,15 @@ use rtdas_planner::{CoastMode, DecelerationModelKind, Planner, RegenModel};
 use rtdas_simulator::{
     compare, cycle_horizon, ComparisonSettings, CycleReplay, Driver, EnergyManagement, PidDriver,
     PidGains, PlanAdvisor, Road, RtdasDriver, RtdasSettings, SettingsError, Simulation,
-    SimulationSettings, StepRecord, StopSettings, TimeCycle, TraceFollower,
+    SimulationSettings, StepRecord,
 };
 use rtdas_vehicle::seed_regen::SeedRegenConstants;
 use rtdas_vehicle::{Battery, Powertrain, Vehicle};
 
-fn repo_file(relative: &str) -> String {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .join(relative);
-    std::fs::read_to_string(&path).unwrap_or_else(|error| panic!("{}: {error}", path.display()))
-}
+use support::{cycle, horizon, trace_driver, vehicle};
 
 fn hybrid() -> Vehicle {
-    Vehicle::from_toml_str(&repo_file("vehicles/hybrid-thesis.toml")).expect("vehicle")
+    vehicle("hybrid-thesis")
 }
 
 fn battery(vehicle: &Vehicle) -> Battery {
@@ -155,11 +150,11 @@ fn check_regeneration_and_window(
 
 #[test]
 fn udds_replayed_in_time_closes_the_battery_books() {
-    let (cycle, _) = TimeCycle::from_csv_str(&repo_file("data/cycles/udds.csv")).expect("udds");
+    let cycle = cycle("udds");
     let horizon = cycle_horizon(&cycle, 1000.0).expect("road");
     let settings = SimulationSettings::default();
     let hybrid = hybrid();
-    let golf = Vehicle::from_toml_str(&repo_file("vehicles/ice-compact.toml")).expect("golf");
+    let golf = vehicle("ice-compact");
     let driver = || PidDriver::new(CycleReplay::new(&cycle), PidGains::default());
     let (records, simulation) = run(&hybrid, &horizon, driver(), settings, 1e9);
     check_energy_balance("UDDS", &hybrid, &records, settings.time_step_s);
@@ -230,10 +225,7 @@ fn a_regenerative_stop_from_90_kmh_follows_the_seeds_constant_deceleration() {
         &rtdas_simulator::HumanDriverSettings::default(),
     )
     .expect("trace");
-    let baseline = PidDriver::new(
-        TraceFollower::new(&trace, StopSettings::default()),
-        PidGains::default(),
-    );
+    let baseline = trace_driver(&trace);
     let driver = RtdasDriver::new(
         baseline,
         PlanAdvisor::new(&plan, 0.0),
@@ -295,10 +287,7 @@ fn the_state_of_charge_stays_in_its_window_on_long_climbs_and_descents() {
             &rtdas_simulator::HumanDriverSettings::default(),
         )
         .expect("trace");
-        let driver = PidDriver::new(
-            TraceFollower::new(&trace, StopSettings::default()),
-            PidGains::default(),
-        );
+        let driver = trace_driver(&trace);
         let what = format!("{slope_percent} % from SOC {soc}");
         let (records, simulation) = run(&vehicle, &horizon, driver, settings, 3600.0);
         check_energy_balance(&what, &vehicle, &records, settings.time_step_s);
@@ -366,10 +355,7 @@ fn energy_management_settings_are_checked_with_key_and_value() {
             energy_management,
             ..SimulationSettings::default()
         };
-        let driver = PidDriver::new(
-            TraceFollower::new(&trace, StopSettings::default()),
-            PidGains::default(),
-        );
+        let driver = trace_driver(&trace);
         let error =
             Simulation::new(&vehicle, Road::new(&horizon), driver, settings).expect_err("refused");
         assert!(matches!(error, SettingsError::OutOfRange { .. }));
@@ -381,9 +367,7 @@ fn energy_management_settings_are_checked_with_key_and_value() {
 fn rtdas_mode_on_the_corpus_horizons_meets_the_critical_speeds_within_the_limits() {
     let vehicle = hybrid();
     for name in ["mountain-road", "town-and-motorway"] {
-        let horizon =
-            Horizon::from_json_str(&repo_file(&format!("test-data/horizons/{name}.json")))
-                .expect("horizon");
+        let horizon = horizon(name);
         for regen_model in [RegenModel::Exact, RegenModel::Seed] {
             let mut settings = ComparisonSettings::new(&vehicle, DriverStyle::normal());
             settings.regen_model = regen_model;
@@ -445,8 +429,7 @@ fn rtdas_mode_on_the_corpus_horizons_meets_the_critical_speeds_within_the_limits
 #[test]
 fn charge_balanced_runs_end_where_they_start_and_agree_with_the_correction() {
     let vehicle = hybrid();
-    let horizon = Horizon::from_json_str(&repo_file("test-data/horizons/town-and-motorway.json"))
-        .expect("horizon");
+    let horizon = horizon("town-and-motorway");
     let mut settings = ComparisonSettings::new(&vehicle, DriverStyle::normal());
     settings.charge_balance = rtdas_simulator::ChargeBalance::Off;
     let corrected = compare(&vehicle, &horizon, &settings).expect("comparison");

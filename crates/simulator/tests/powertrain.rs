@@ -2,20 +2,13 @@
 //! (the planner's in-gear coasting force), its coasting gear schedule, and the engine
 //! calibration documented in `engine_model.rs`.
 
-use std::path::PathBuf;
+mod support;
 
 use rtdas_horizon::units::rpm_to_rad_per_s;
 use rtdas_simulator::engine_model::{EngineModel, DEFAULT_FULL_LOAD_KNEE_FRACTION};
 use rtdas_simulator::ice::{Clutch, IcePowertrain};
-use rtdas_vehicle::Vehicle;
 
-fn vehicle(name: &str) -> Vehicle {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../../vehicles")
-        .join(format!("{name}.toml"));
-    Vehicle::from_toml_str(&std::fs::read_to_string(&path).expect("shipped vehicle"))
-        .expect("valid")
-}
+use support::vehicle;
 
 fn check(what: &str, measured: f64, expected: f64, tolerance: f64) {
     assert!(

@@ -2,30 +2,13 @@
 //! trace of the same cycle, cross-checked against the FASTSim-conventions figures of the
 //! same vehicle and cycle (an independent, backward-facing computation).
 
-use std::path::PathBuf;
+mod support;
 
 use rtdas_simulator::{
-    cycle_horizon, CycleReplay, DistanceTrace, FastSimVehicle, PidDriver, PidGains, Road,
-    Simulation, SimulationSettings, StopSettings, TimeCycle, TraceFollower,
+    cycle_horizon, CycleReplay, DistanceTrace, FastSimVehicle, PidDriver, PidGains, StopSettings,
 };
-use rtdas_vehicle::Vehicle;
 
-fn repo_file(relative: &str) -> String {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .join(relative);
-    std::fs::read_to_string(&path).unwrap_or_else(|error| panic!("{}: {error}", path.display()))
-}
-
-fn vehicle(name: &str) -> Vehicle {
-    Vehicle::from_toml_str(&repo_file(&format!("vehicles/{name}.toml"))).expect("shipped vehicle")
-}
-
-fn cycle(name: &str) -> TimeCycle {
-    TimeCycle::from_csv_str(&repo_file(&format!("data/cycles/{name}.csv")))
-        .expect("shipped cycle")
-        .0
-}
+use support::{cycle, default_simulation, trace_driver, vehicle};
 
 /// `check` helper: `measured` within `tolerance` (relative) of `expected`.
 fn check(what: &str, measured: f64, expected: f64, tolerance: f64) {
@@ -54,13 +37,7 @@ fn time_replay_keeps_the_cycle_and_agrees_with_fastsim_road_loads() {
         let reference = fastsim.run(&cycle);
         let horizon = cycle_horizon(&cycle, 1000.0).expect("cycle road");
         let driver = PidDriver::new(CycleReplay::new(&cycle), PidGains::default());
-        let mut simulation = Simulation::new(
-            &fusion,
-            Road::new(&horizon),
-            driver,
-            SimulationSettings::default(),
-        )
-        .expect("settings");
+        let mut simulation = default_simulation(&fusion, &horizon, driver);
         let report = simulation.run(cycle.duration_s());
         println!(
             "{name}: distance {:.1} m (cycle {:.1}), rms error {:.3} m/s, max {:.3} m/s, drag {:.4} MJ, rolling {:.4} MJ, positive wheel {:.4} MJ (FASTSim {:.4}), fuel {:.3} L/100 km (FASTSim {:.3})",
@@ -121,17 +98,7 @@ fn distance_trace_of_udds_is_followed_with_every_stop() {
     let cycle = cycle("udds");
     let trace = DistanceTrace::from_time_cycle(&cycle).expect("trace");
     let horizon = cycle_horizon(&cycle, 1000.0).expect("cycle road");
-    let driver = PidDriver::new(
-        TraceFollower::new(&trace, StopSettings::default()),
-        PidGains::default(),
-    );
-    let mut simulation = Simulation::new(
-        &golf,
-        Road::new(&horizon),
-        driver,
-        SimulationSettings::default(),
-    )
-    .expect("settings");
+    let mut simulation = default_simulation(&golf, &horizon, trace_driver(&trace));
     let report = simulation.run(3.0 * cycle.duration_s());
     let follower = &simulation.driver().target;
     println!(

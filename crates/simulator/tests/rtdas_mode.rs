@@ -4,24 +4,18 @@
 //! plan's limits while advised, and burns less fuel than the same driver without advice
 //! over the same distance.
 
-use std::path::PathBuf;
+mod support;
 
 use rtdas_horizon::Horizon;
 use rtdas_planner::style::DriverStyle;
 use rtdas_planner::{CoastMode, DecelerationModelKind, Planner, RegenModel};
 use rtdas_simulator::{
-    human_trace, Advice, Advisor, HumanDriverSettings, PidDriver, PidGains, PlanAdvisor, Road,
-    RtdasDriver, RtdasSettings, Simulation, SimulationReport, SimulationSettings, StopSettings,
-    TraceFollower,
+    human_trace, Advice, Advisor, HumanDriverSettings, PlanAdvisor, Road, RtdasDriver,
+    RtdasSettings, Simulation, SimulationReport, SimulationSettings, StopSettings,
 };
 use rtdas_vehicle::Vehicle;
 
-fn repo_file(relative: &str) -> String {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../..")
-        .join(relative);
-    std::fs::read_to_string(&path).unwrap_or_else(|error| panic!("{}: {error}", path.display()))
-}
+use support::{horizon, trace_driver, vehicle};
 
 /// The advisor triggers this far ahead, s (see `PlanAdvisor`).
 const ADVISOR_LEAD_S: f64 = 0.0;
@@ -44,10 +38,7 @@ struct Outcome {
 fn drive(vehicle: &Vehicle, horizon: &Horizon, coast_mode: Option<CoastMode>) -> Outcome {
     let style = DriverStyle::normal();
     let trace = human_trace(horizon, &style, &HumanDriverSettings::default()).expect("trace");
-    let baseline = PidDriver::new(
-        TraceFollower::new(&trace, StopSettings::default()),
-        PidGains::default(),
-    );
+    let baseline = trace_driver(&trace);
     let settings = SimulationSettings::default();
     let Some(coast_mode) = coast_mode else {
         let mut simulation =
@@ -140,11 +131,9 @@ fn drive(vehicle: &Vehicle, horizon: &Horizon, coast_mode: Option<CoastMode>) ->
 
 #[test]
 fn honouring_the_release_points_meets_the_critical_speeds() {
-    let golf = Vehicle::from_toml_str(&repo_file("vehicles/ice-compact.toml")).expect("vehicle");
+    let golf = vehicle("ice-compact");
     for name in HORIZONS {
-        let horizon =
-            Horizon::from_json_str(&repo_file(&format!("test-data/horizons/{name}.json")))
-                .expect("horizon");
+        let horizon = horizon(name);
         let without = drive(&golf, &horizon, None);
         for coast_mode in [CoastMode::Neutral, CoastMode::InGear] {
             let with = drive(&golf, &horizon, Some(coast_mode));
@@ -206,9 +195,8 @@ fn honouring_the_release_points_meets_the_critical_speeds() {
 
 #[test]
 fn compliance_zero_drives_exactly_the_baseline_and_half_follows_every_second_advice() {
-    let golf = Vehicle::from_toml_str(&repo_file("vehicles/ice-compact.toml")).expect("vehicle");
-    let horizon = Horizon::from_json_str(&repo_file("test-data/horizons/mountain-road.json"))
-        .expect("horizon");
+    let golf = vehicle("ice-compact");
+    let horizon = horizon("mountain-road");
     let run = |compliance: f64| {
         let mut settings = rtdas_simulator::ComparisonSettings::new(&golf, DriverStyle::normal());
         settings.rtdas.compliance = compliance;
@@ -236,9 +224,8 @@ fn compliance_zero_drives_exactly_the_baseline_and_half_follows_every_second_adv
 
 #[test]
 fn the_advisor_reads_the_profile_at_its_points() {
-    let golf = Vehicle::from_toml_str(&repo_file("vehicles/ice-compact.toml")).expect("vehicle");
-    let horizon = Horizon::from_json_str(&repo_file("test-data/horizons/town-and-motorway.json"))
-        .expect("horizon");
+    let golf = vehicle("ice-compact");
+    let horizon = horizon("town-and-motorway");
     let model = DecelerationModelKind::for_vehicle(&golf, CoastMode::Neutral, RegenModel::Exact);
     let plan = Planner::new(&golf, DriverStyle::normal(), model)
         .expect("planner")
@@ -272,12 +259,9 @@ fn the_advisor_reads_the_profile_at_its_points() {
 
 #[test]
 fn a_hybrid_honouring_the_release_points_meets_the_critical_speeds() {
-    let hybrid =
-        Vehicle::from_toml_str(&repo_file("vehicles/hybrid-thesis.toml")).expect("vehicle");
+    let hybrid = vehicle("hybrid-thesis");
     for name in HORIZONS {
-        let horizon =
-            Horizon::from_json_str(&repo_file(&format!("test-data/horizons/{name}.json")))
-                .expect("horizon");
+        let horizon = horizon(name);
         let without = drive(&hybrid, &horizon, None);
         // The coasting mode does not apply: a hybrid plans with regeneration.
         let with = drive(&hybrid, &horizon, Some(CoastMode::Neutral));
