@@ -14,6 +14,8 @@
 //! after it. (A loss of 4k consecutive frames of one type leaves the counter in step and
 //! goes unseen until the carousel re-sends the content.)
 
+use crate::reconstruct::below_bound::BelowBound;
+
 /// Data message types with holes: SEGMENT, STUB, PROFILE SHORT, PROFILE LONG.
 pub(crate) const DATA_TYPES: usize = 4;
 
@@ -162,21 +164,6 @@ impl LossTracker {
     /// Forgets everything (a new path tree).
     pub(crate) fn reset(&mut self) {
         *self = LossTracker::default();
-    }
-}
-
-/// `None` or a value below a bound.
-trait BelowBound {
-    fn is_none_or_below(&self, bound: i64) -> bool;
-}
-
-impl BelowBound for Option<i64> {
-    #[inline]
-    fn is_none_or_below(&self, bound: i64) -> bool {
-        match *self {
-            None => true,
-            Some(value) => value < bound,
-        }
     }
 }
 

@@ -7,6 +7,7 @@
 //! for, which a consumer does when [`Reconstructor::revision`] changed. The rules (spec §5)
 //! and rtdas's choices are in `docs/adasis.md`.
 
+mod below_bound;
 mod build;
 mod config;
 mod content;

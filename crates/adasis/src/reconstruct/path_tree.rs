@@ -6,6 +6,7 @@ use rtdas_horizon::{RoadForm, SegmentFlags};
 use crate::codes::TriState;
 use crate::path_codes::SubPath;
 use crate::provider::mapping::TURN_ANGLE_STEP_DEG;
+use crate::reconstruct::below_bound::BelowBound;
 use crate::reconstruct::track::Track;
 
 /// Number of path indices (6 bits).
@@ -110,21 +111,6 @@ impl PathData {
     pub(crate) fn extend_to(&mut self, offset_m: i64) {
         if self.extent_m.is_none_or_below(offset_m) {
             self.extent_m = Some(offset_m);
-        }
-    }
-}
-
-/// `None` or a value below a bound.
-trait BelowBound {
-    fn is_none_or_below(&self, bound: i64) -> bool;
-}
-
-impl BelowBound for Option<i64> {
-    #[inline]
-    fn is_none_or_below(&self, bound: i64) -> bool {
-        match *self {
-            None => true,
-            Some(value) => value < bound,
         }
     }
 }
