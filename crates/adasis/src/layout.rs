@@ -23,6 +23,46 @@ pub struct PositionLayout {
     pub relative_heading_deg: FieldSpec,
 }
 
+/// The bit map of the link attributes SEGMENT and STUB share, after their `update` flag
+/// (spec §2.3, §2.4).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[allow(missing_docs)] // every field is the spec field of the same name
+pub struct LinkAttributesLayout {
+    pub relative_probability_percent: FieldSpec,
+    pub functional_road_class: FieldSpec,
+    pub part_of_calculated_route: FieldSpec,
+    pub complex_intersection: FieldSpec,
+    pub form_of_way: FieldSpec,
+}
+
+impl LinkAttributesLayout {
+    /// The fields, in the order of the typed messages' fields.
+    pub(crate) const fn fields(&self) -> [FieldSpec; 5] {
+        [
+            self.relative_probability_percent,
+            self.functional_road_class,
+            self.part_of_calculated_route,
+            self.complex_intersection,
+            self.form_of_way,
+        ]
+    }
+}
+
+/// The bit map of the lane counts SEGMENT and STUB end with (spec §2.3, §2.4).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[allow(missing_docs)] // every field is the spec field of the same name
+pub struct LaneCountsLayout {
+    pub num_lanes_opposite_dir: FieldSpec,
+    pub num_lanes_driving_dir: FieldSpec,
+}
+
+impl LaneCountsLayout {
+    /// The fields, in the order of the typed messages' fields.
+    pub(crate) const fn fields(&self) -> [FieldSpec; 2] {
+        [self.num_lanes_opposite_dir, self.num_lanes_driving_dir]
+    }
+}
+
 /// The bit map of SEGMENT (type 2).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[allow(missing_docs)] // every field is the spec field of the same name (spec §2.3)
@@ -35,17 +75,14 @@ pub struct SegmentLayout {
     pub built_up_area: FieldSpec,
     pub retr: FieldSpec,
     pub update: FieldSpec,
-    pub relative_probability_percent: FieldSpec,
-    pub functional_road_class: FieldSpec,
-    pub part_of_calculated_route: FieldSpec,
-    pub complex_intersection: FieldSpec,
-    pub form_of_way: FieldSpec,
+    /// The fields from `relative_probability_percent` to `form_of_way`, shared with STUB.
+    pub link_attributes: LinkAttributesLayout,
     pub effective_speed_limit: FieldSpec,
     pub effective_speed_limit_type: FieldSpec,
     pub reserved: FieldSpec,
     pub divided_road: FieldSpec,
-    pub num_lanes_opposite_dir: FieldSpec,
-    pub num_lanes_driving_dir: FieldSpec,
+    /// The last fields, shared with STUB.
+    pub lane_counts: LaneCountsLayout,
 }
 
 /// The bit map of STUB (type 3).
@@ -58,16 +95,14 @@ pub struct StubLayout {
     pub sub_path_idx: FieldSpec,
     pub retr: FieldSpec,
     pub update: FieldSpec,
-    pub relative_probability_percent: FieldSpec,
-    pub functional_road_class: FieldSpec,
-    pub part_of_calculated_route: FieldSpec,
-    pub complex_intersection: FieldSpec,
-    pub form_of_way: FieldSpec,
+    /// The fields from `relative_probability_percent` to `form_of_way`, shared with
+    /// SEGMENT.
+    pub link_attributes: LinkAttributesLayout,
     pub turn_angle_deg: FieldSpec,
     pub last_stub_at_offset: FieldSpec,
     pub right_of_way: FieldSpec,
-    pub num_lanes_opposite_dir: FieldSpec,
-    pub num_lanes_driving_dir: FieldSpec,
+    /// The last fields, shared with SEGMENT.
+    pub lane_counts: LaneCountsLayout,
 }
 
 /// The bit map of PROFILE SHORT (type 4).
@@ -171,50 +206,46 @@ impl Layout {
             ),
             (
                 MessageType::Segment,
-                vec![
-                    t,
-                    s.offset_m,
-                    s.cyc_cnt,
-                    s.path_idx,
-                    s.tunnel,
-                    s.bridge,
-                    s.built_up_area,
-                    s.retr,
-                    s.update,
-                    s.relative_probability_percent,
-                    s.functional_road_class,
-                    s.part_of_calculated_route,
-                    s.complex_intersection,
-                    s.form_of_way,
-                    s.effective_speed_limit,
-                    s.effective_speed_limit_type,
-                    s.reserved,
-                    s.divided_road,
-                    s.num_lanes_opposite_dir,
-                    s.num_lanes_driving_dir,
-                ],
+                [
+                    &[
+                        t,
+                        s.offset_m,
+                        s.cyc_cnt,
+                        s.path_idx,
+                        s.tunnel,
+                        s.bridge,
+                        s.built_up_area,
+                        s.retr,
+                        s.update,
+                    ][..],
+                    &s.link_attributes.fields(),
+                    &[
+                        s.effective_speed_limit,
+                        s.effective_speed_limit_type,
+                        s.reserved,
+                        s.divided_road,
+                    ],
+                    &s.lane_counts.fields(),
+                ]
+                .concat(),
             ),
             (
                 MessageType::Stub,
-                vec![
-                    t,
-                    b.offset_m,
-                    b.cyc_cnt,
-                    b.path_idx,
-                    b.sub_path_idx,
-                    b.retr,
-                    b.update,
-                    b.relative_probability_percent,
-                    b.functional_road_class,
-                    b.part_of_calculated_route,
-                    b.complex_intersection,
-                    b.form_of_way,
-                    b.turn_angle_deg,
-                    b.last_stub_at_offset,
-                    b.right_of_way,
-                    b.num_lanes_opposite_dir,
-                    b.num_lanes_driving_dir,
-                ],
+                [
+                    &[
+                        t,
+                        b.offset_m,
+                        b.cyc_cnt,
+                        b.path_idx,
+                        b.sub_path_idx,
+                        b.retr,
+                        b.update,
+                    ][..],
+                    &b.link_attributes.fields(),
+                    &[b.turn_angle_deg, b.last_stub_at_offset, b.right_of_way],
+                    &b.lane_counts.fields(),
+                ]
+                .concat(),
             ),
             (
                 MessageType::ProfileShort,

@@ -6,8 +6,8 @@
 
 use crate::field::{Coding, FieldSpec, InvalidCodes};
 use crate::layout::{
-    Layout, MetaDataLayout, PositionLayout, ProfileLongLayout, ProfileShortLayout, SegmentLayout,
-    StubLayout,
+    LaneCountsLayout, Layout, LinkAttributesLayout, MetaDataLayout, PositionLayout,
+    ProfileLongLayout, ProfileShortLayout, SegmentLayout, StubLayout,
 };
 
 /// `physical = (raw + raw_offset) × numerator / denominator` in `unit`.
@@ -34,25 +34,27 @@ const RETR: FieldSpec = FieldSpec::new("retr", 33, 1, Coding::Flag);
 const UPDATE: FieldSpec = FieldSpec::new("update", 32, 1, Coding::Flag);
 
 // Fields SEGMENT and STUB share (spec §2.3, §2.4).
-const RELATIVE_PROBABILITY: FieldSpec =
-    FieldSpec::new("relative_probability_percent", 27, 5, PERCENT).not_available(31);
-const FUNCTIONAL_ROAD_CLASS: FieldSpec =
-    FieldSpec::new("functional_road_class", 24, 3, Coding::Integer).not_available(7);
-const PART_OF_CALCULATED_ROUTE: FieldSpec =
-    FieldSpec::new("part_of_calculated_route", 22, 2, Coding::Enum).not_available(3);
-const COMPLEX_INTERSECTION: FieldSpec =
-    FieldSpec::new("complex_intersection", 20, 2, Coding::Enum).not_available(3);
-const FORM_OF_WAY: FieldSpec = FieldSpec::new("form_of_way", 16, 4, Coding::Enum)
-    .not_available(15)
-    .invalid(&[InvalidCodes {
-        first: 6,
-        last: 7,
-        why: "reserved",
-    }]);
-const NUM_LANES_OPPOSITE_DIR: FieldSpec =
-    FieldSpec::new("num_lanes_opposite_dir", 3, 2, Coding::Integer);
-const NUM_LANES_DRIVING_DIR: FieldSpec =
-    FieldSpec::new("num_lanes_driving_dir", 0, 3, Coding::Integer);
+const LINK_ATTRIBUTES: LinkAttributesLayout = LinkAttributesLayout {
+    relative_probability_percent: FieldSpec::new("relative_probability_percent", 27, 5, PERCENT)
+        .not_available(31),
+    functional_road_class: FieldSpec::new("functional_road_class", 24, 3, Coding::Integer)
+        .not_available(7),
+    part_of_calculated_route: FieldSpec::new("part_of_calculated_route", 22, 2, Coding::Enum)
+        .not_available(3),
+    complex_intersection: FieldSpec::new("complex_intersection", 20, 2, Coding::Enum)
+        .not_available(3),
+    form_of_way: FieldSpec::new("form_of_way", 16, 4, Coding::Enum)
+        .not_available(15)
+        .invalid(&[InvalidCodes {
+            first: 6,
+            last: 7,
+            why: "reserved",
+        }]),
+};
+const LANE_COUNTS: LaneCountsLayout = LaneCountsLayout {
+    num_lanes_opposite_dir: FieldSpec::new("num_lanes_opposite_dir", 3, 2, Coding::Integer),
+    num_lanes_driving_dir: FieldSpec::new("num_lanes_driving_dir", 0, 3, Coding::Integer),
+};
 
 // Fields both profiles share (spec §2.5, §2.6).
 const PROFILE_TYPE: FieldSpec = FieldSpec::new("profile_type", 35, 5, Coding::Enum);
@@ -115,11 +117,7 @@ pub const LAYOUT_A: Layout = Layout {
         built_up_area: FieldSpec::new("built_up_area", 34, 2, Coding::Enum).not_available(3),
         retr: RETR,
         update: UPDATE,
-        relative_probability_percent: RELATIVE_PROBABILITY,
-        functional_road_class: FUNCTIONAL_ROAD_CLASS,
-        part_of_calculated_route: PART_OF_CALCULATED_ROUTE,
-        complex_intersection: COMPLEX_INTERSECTION,
-        form_of_way: FORM_OF_WAY,
+        link_attributes: LINK_ATTRIBUTES,
         effective_speed_limit: FieldSpec::new("effective_speed_limit", 11, 5, Coding::Integer),
         effective_speed_limit_type: FieldSpec::new(
             "effective_speed_limit_type",
@@ -129,8 +127,7 @@ pub const LAYOUT_A: Layout = Layout {
         ),
         reserved: FieldSpec::new("reserved", 7, 1, Coding::Reserved),
         divided_road: FieldSpec::new("divided_road", 5, 2, Coding::Enum).not_available(3),
-        num_lanes_opposite_dir: NUM_LANES_OPPOSITE_DIR,
-        num_lanes_driving_dir: NUM_LANES_DRIVING_DIR,
+        lane_counts: LANE_COUNTS,
     },
     stub: StubLayout {
         offset_m: OFFSET,
@@ -150,16 +147,11 @@ pub const LAYOUT_A: Layout = Layout {
         ]),
         retr: RETR,
         update: UPDATE,
-        relative_probability_percent: RELATIVE_PROBABILITY,
-        functional_road_class: FUNCTIONAL_ROAD_CLASS,
-        part_of_calculated_route: PART_OF_CALCULATED_ROUTE,
-        complex_intersection: COMPLEX_INTERSECTION,
-        form_of_way: FORM_OF_WAY,
+        link_attributes: LINK_ATTRIBUTES,
         turn_angle_deg: FieldSpec::new("turn_angle_deg", 8, 8, DEGREES).not_available(255),
         last_stub_at_offset: FieldSpec::new("last_stub_at_offset", 7, 1, Coding::Flag),
         right_of_way: FieldSpec::new("right_of_way", 5, 2, Coding::Integer),
-        num_lanes_opposite_dir: NUM_LANES_OPPOSITE_DIR,
-        num_lanes_driving_dir: NUM_LANES_DRIVING_DIR,
+        lane_counts: LANE_COUNTS,
     },
     profile_short: ProfileShortLayout {
         offset_m: OFFSET,

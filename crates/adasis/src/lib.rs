@@ -32,6 +32,7 @@ mod field;
 mod frame;
 mod layout;
 mod layout_a;
+mod link_fields;
 mod message;
 mod message_type;
 mod meta_data;
@@ -43,6 +44,7 @@ mod profile_type;
 pub mod provider;
 pub mod reconstruct;
 mod segment;
+mod shared_fields;
 pub mod slope;
 mod stub;
 
@@ -56,8 +58,8 @@ pub use crate::error::{DecodeError, EncodeError};
 pub use crate::field::{Coding, FieldSpec, InvalidCodes};
 pub use crate::frame::{CanId, Frame};
 pub use crate::layout::{
-    Layout, MetaDataLayout, PositionLayout, ProfileLongLayout, ProfileShortLayout, SegmentLayout,
-    StubLayout,
+    LaneCountsLayout, Layout, LinkAttributesLayout, MetaDataLayout, PositionLayout,
+    ProfileLongLayout, ProfileShortLayout, SegmentLayout, StubLayout,
 };
 pub use crate::layout_a::LAYOUT_A;
 pub use crate::message::{decode, encode, Message};

@@ -6,6 +6,7 @@ use crate::codec::{Reader, Writer};
 use crate::codes::{EffectiveSpeedLimitType, FormOfWay, TriState};
 use crate::error::{DecodeError, EncodeError};
 use crate::layout::SegmentLayout;
+use crate::link_fields::{with_link_fields, write_tri_state, LinkFields};
 
 /// A decoded SEGMENT message: attributes valid from `offset_m` on `path_idx` until the next
 /// SEGMENT of that path. Not-available codes are `None`.
@@ -52,32 +53,41 @@ pub struct Segment {
 
 impl Segment {
     pub(crate) fn read(reader: &Reader, layout: &SegmentLayout) -> Result<Self, DecodeError> {
+        // In wire order, so that an error names the first invalid field.
         let tri = |spec| reader.optional_code(spec, TriState::from_code);
-        Ok(Segment {
-            offset_m: reader.optional(&layout.offset_m)?.map(|raw| raw as u16),
-            cyc_cnt: reader.integer(&layout.cyc_cnt)? as u8,
-            path_idx: reader.integer(&layout.path_idx)? as u8,
-            tunnel: tri(&layout.tunnel)?,
-            bridge: tri(&layout.bridge)?,
-            built_up_area: tri(&layout.built_up_area)?,
-            retr: reader.flag(&layout.retr),
-            update: reader.flag(&layout.update),
-            relative_probability_percent: reader.linear(&layout.relative_probability_percent)?,
-            functional_road_class: reader
-                .optional(&layout.functional_road_class)?
-                .map(|raw| raw as u8),
-            part_of_calculated_route: tri(&layout.part_of_calculated_route)?,
-            complex_intersection: tri(&layout.complex_intersection)?,
-            form_of_way: reader.optional_code(&layout.form_of_way, FormOfWay::from_code)?,
-            effective_speed_limit: reader.integer(&layout.effective_speed_limit)? as u8,
-            effective_speed_limit_type: reader.code(
-                &layout.effective_speed_limit_type,
-                EffectiveSpeedLimitType::from_code,
-            )?,
-            divided_road: tri(&layout.divided_road)?,
-            num_lanes_opposite_dir: reader.integer(&layout.num_lanes_opposite_dir)? as u8,
-            num_lanes_driving_dir: reader.integer(&layout.num_lanes_driving_dir)? as u8,
-        })
+        let mut link_fields = LinkFields::default();
+        let offset_m = reader.optional(&layout.offset_m)?.map(|raw| raw as u16);
+        let cyc_cnt = reader.integer(&layout.cyc_cnt)? as u8;
+        let path_idx = reader.integer(&layout.path_idx)? as u8;
+        let tunnel = tri(&layout.tunnel)?;
+        let bridge = tri(&layout.bridge)?;
+        let built_up_area = tri(&layout.built_up_area)?;
+        let retr = reader.flag(&layout.retr);
+        let update = reader.flag(&layout.update);
+        link_fields.read_attributes(reader, &layout.link_attributes)?;
+        let effective_speed_limit = reader.integer(&layout.effective_speed_limit)? as u8;
+        let effective_speed_limit_type = reader.code(
+            &layout.effective_speed_limit_type,
+            EffectiveSpeedLimitType::from_code,
+        )?;
+        let divided_road = tri(&layout.divided_road)?;
+        link_fields.read_lane_counts(reader, &layout.lane_counts)?;
+        Ok(with_link_fields!(
+            Segment {
+                offset_m,
+                cyc_cnt,
+                path_idx,
+                tunnel,
+                bridge,
+                built_up_area,
+                retr,
+                update,
+                effective_speed_limit,
+                effective_speed_limit_type,
+                divided_road,
+            },
+            link_fields
+        ))
     }
 
     pub(crate) fn write(
@@ -85,45 +95,16 @@ impl Segment {
         writer: &mut Writer,
         layout: &SegmentLayout,
     ) -> Result<(), EncodeError> {
-        fn tri(
-            writer: &mut Writer,
-            spec: &crate::field::FieldSpec,
-            value: Option<TriState>,
-        ) -> Result<(), EncodeError> {
-            writer.optional_code(spec, value, |tri| tri.code(), TriState::from_code)
-        }
+        let link_fields = with_link_fields!(LinkFields {}, self);
         writer.optional(&layout.offset_m, self.offset_m.map(u64::from))?;
         writer.integer(&layout.cyc_cnt, u64::from(self.cyc_cnt))?;
         writer.integer(&layout.path_idx, u64::from(self.path_idx))?;
-        tri(writer, &layout.tunnel, self.tunnel)?;
-        tri(writer, &layout.bridge, self.bridge)?;
-        tri(writer, &layout.built_up_area, self.built_up_area)?;
+        write_tri_state(writer, &layout.tunnel, self.tunnel)?;
+        write_tri_state(writer, &layout.bridge, self.bridge)?;
+        write_tri_state(writer, &layout.built_up_area, self.built_up_area)?;
         writer.flag(&layout.retr, self.retr);
         writer.flag(&layout.update, self.update);
-        writer.linear(
-            &layout.relative_probability_percent,
-            self.relative_probability_percent,
-        )?;
-        writer.optional(
-            &layout.functional_road_class,
-            self.functional_road_class.map(u64::from),
-        )?;
-        tri(
-            writer,
-            &layout.part_of_calculated_route,
-            self.part_of_calculated_route,
-        )?;
-        tri(
-            writer,
-            &layout.complex_intersection,
-            self.complex_intersection,
-        )?;
-        writer.optional_code(
-            &layout.form_of_way,
-            self.form_of_way,
-            |form| form.code(),
-            FormOfWay::from_code,
-        )?;
+        link_fields.write_attributes(writer, &layout.link_attributes)?;
         writer.integer(
             &layout.effective_speed_limit,
             u64::from(self.effective_speed_limit),
@@ -134,14 +115,7 @@ impl Segment {
             self.effective_speed_limit_type.code(),
             EffectiveSpeedLimitType::from_code,
         )?;
-        tri(writer, &layout.divided_road, self.divided_road)?;
-        writer.integer(
-            &layout.num_lanes_opposite_dir,
-            u64::from(self.num_lanes_opposite_dir),
-        )?;
-        writer.integer(
-            &layout.num_lanes_driving_dir,
-            u64::from(self.num_lanes_driving_dir),
-        )
+        write_tri_state(writer, &layout.divided_road, self.divided_road)?;
+        link_fields.write_lane_counts(writer, &layout.lane_counts)
     }
 }

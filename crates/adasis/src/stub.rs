@@ -5,8 +5,8 @@ use serde::Serialize;
 use crate::codec::{Reader, Writer};
 use crate::codes::{FormOfWay, TriState};
 use crate::error::{DecodeError, EncodeError};
-use crate::field::FieldSpec;
 use crate::layout::StubLayout;
+use crate::link_fields::{with_link_fields, LinkFields};
 use crate::path_codes::SubPath;
 
 /// A decoded STUB message. Not-available codes are `None`.
@@ -48,33 +48,35 @@ pub struct Stub {
     pub num_lanes_driving_dir: u8,
 }
 
-fn tri(writer: &mut Writer, spec: &FieldSpec, value: Option<TriState>) -> Result<(), EncodeError> {
-    writer.optional_code(spec, value, |tri| tri.code(), TriState::from_code)
-}
-
 impl Stub {
     pub(crate) fn read(reader: &Reader, layout: &StubLayout) -> Result<Self, DecodeError> {
-        let tri = |spec| reader.optional_code(spec, TriState::from_code);
-        Ok(Stub {
-            offset_m: reader.optional(&layout.offset_m)?.map(|raw| raw as u16),
-            cyc_cnt: reader.integer(&layout.cyc_cnt)? as u8,
-            path_idx: reader.integer(&layout.path_idx)? as u8,
-            sub_path_idx: reader.code(&layout.sub_path_idx, SubPath::from_code)?,
-            retr: reader.flag(&layout.retr),
-            update: reader.flag(&layout.update),
-            relative_probability_percent: reader.linear(&layout.relative_probability_percent)?,
-            functional_road_class: reader
-                .optional(&layout.functional_road_class)?
-                .map(|raw| raw as u8),
-            part_of_calculated_route: tri(&layout.part_of_calculated_route)?,
-            complex_intersection: tri(&layout.complex_intersection)?,
-            form_of_way: reader.optional_code(&layout.form_of_way, FormOfWay::from_code)?,
-            turn_angle_deg: reader.linear(&layout.turn_angle_deg)?,
-            last_stub_at_offset: reader.flag(&layout.last_stub_at_offset),
-            right_of_way: reader.integer(&layout.right_of_way)? as u8,
-            num_lanes_opposite_dir: reader.integer(&layout.num_lanes_opposite_dir)? as u8,
-            num_lanes_driving_dir: reader.integer(&layout.num_lanes_driving_dir)? as u8,
-        })
+        // In wire order, so that an error names the first invalid field.
+        let mut link_fields = LinkFields::default();
+        let offset_m = reader.optional(&layout.offset_m)?.map(|raw| raw as u16);
+        let cyc_cnt = reader.integer(&layout.cyc_cnt)? as u8;
+        let path_idx = reader.integer(&layout.path_idx)? as u8;
+        let sub_path_idx = reader.code(&layout.sub_path_idx, SubPath::from_code)?;
+        let retr = reader.flag(&layout.retr);
+        let update = reader.flag(&layout.update);
+        link_fields.read_attributes(reader, &layout.link_attributes)?;
+        let turn_angle_deg = reader.linear(&layout.turn_angle_deg)?;
+        let last_stub_at_offset = reader.flag(&layout.last_stub_at_offset);
+        let right_of_way = reader.integer(&layout.right_of_way)? as u8;
+        link_fields.read_lane_counts(reader, &layout.lane_counts)?;
+        Ok(with_link_fields!(
+            Stub {
+                offset_m,
+                cyc_cnt,
+                path_idx,
+                sub_path_idx,
+                retr,
+                update,
+                turn_angle_deg,
+                last_stub_at_offset,
+                right_of_way,
+            },
+            link_fields
+        ))
     }
 
     pub(crate) fn write(
@@ -82,6 +84,7 @@ impl Stub {
         writer: &mut Writer,
         layout: &StubLayout,
     ) -> Result<(), EncodeError> {
+        let link_fields = with_link_fields!(LinkFields {}, self);
         writer.optional(&layout.offset_m, self.offset_m.map(u64::from))?;
         writer.integer(&layout.cyc_cnt, u64::from(self.cyc_cnt))?;
         writer.integer(&layout.path_idx, u64::from(self.path_idx))?;
@@ -93,40 +96,10 @@ impl Stub {
         )?;
         writer.flag(&layout.retr, self.retr);
         writer.flag(&layout.update, self.update);
-        writer.linear(
-            &layout.relative_probability_percent,
-            self.relative_probability_percent,
-        )?;
-        writer.optional(
-            &layout.functional_road_class,
-            self.functional_road_class.map(u64::from),
-        )?;
-        tri(
-            writer,
-            &layout.part_of_calculated_route,
-            self.part_of_calculated_route,
-        )?;
-        tri(
-            writer,
-            &layout.complex_intersection,
-            self.complex_intersection,
-        )?;
-        writer.optional_code(
-            &layout.form_of_way,
-            self.form_of_way,
-            |form| form.code(),
-            FormOfWay::from_code,
-        )?;
+        link_fields.write_attributes(writer, &layout.link_attributes)?;
         writer.linear(&layout.turn_angle_deg, self.turn_angle_deg)?;
         writer.flag(&layout.last_stub_at_offset, self.last_stub_at_offset);
         writer.integer(&layout.right_of_way, u64::from(self.right_of_way))?;
-        writer.integer(
-            &layout.num_lanes_opposite_dir,
-            u64::from(self.num_lanes_opposite_dir),
-        )?;
-        writer.integer(
-            &layout.num_lanes_driving_dir,
-            u64::from(self.num_lanes_driving_dir),
-        )
+        link_fields.write_lane_counts(writer, &layout.lane_counts)
     }
 }
