@@ -63,6 +63,35 @@ impl LaneCountsLayout {
     }
 }
 
+/// The bit map of the header PROFILE SHORT and PROFILE LONG share, from `offset_m` to
+/// `update` (spec §2.5, §2.6).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[allow(missing_docs)] // every field is the spec field of the same name
+pub struct ProfileHeaderLayout {
+    pub offset_m: FieldSpec,
+    pub cyc_cnt: FieldSpec,
+    pub path_idx: FieldSpec,
+    pub profile_type: FieldSpec,
+    pub control_point: FieldSpec,
+    pub retr: FieldSpec,
+    pub update: FieldSpec,
+}
+
+impl ProfileHeaderLayout {
+    /// The fields, in the order of the typed messages' fields.
+    pub(crate) const fn fields(&self) -> [FieldSpec; 7] {
+        [
+            self.offset_m,
+            self.cyc_cnt,
+            self.path_idx,
+            self.profile_type,
+            self.control_point,
+            self.retr,
+            self.update,
+        ]
+    }
+}
+
 /// The bit map of SEGMENT (type 2).
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[allow(missing_docs)] // every field is the spec field of the same name (spec §2.3)
@@ -109,13 +138,8 @@ pub struct StubLayout {
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[allow(missing_docs)] // every field is the spec field of the same name (spec §2.5)
 pub struct ProfileShortLayout {
-    pub offset_m: FieldSpec,
-    pub cyc_cnt: FieldSpec,
-    pub path_idx: FieldSpec,
-    pub profile_type: FieldSpec,
-    pub control_point: FieldSpec,
-    pub retr: FieldSpec,
-    pub update: FieldSpec,
+    /// The fields from `offset_m` to `update`, shared with PROFILE LONG.
+    pub header: ProfileHeaderLayout,
     pub accuracy: FieldSpec,
     pub distance1_m: FieldSpec,
     pub value0: FieldSpec,
@@ -126,13 +150,8 @@ pub struct ProfileShortLayout {
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[allow(missing_docs)] // every field is the spec field of the same name (spec §2.6)
 pub struct ProfileLongLayout {
-    pub offset_m: FieldSpec,
-    pub cyc_cnt: FieldSpec,
-    pub path_idx: FieldSpec,
-    pub profile_type: FieldSpec,
-    pub control_point: FieldSpec,
-    pub retr: FieldSpec,
-    pub update: FieldSpec,
+    /// The fields from `offset_m` to `update`, shared with PROFILE SHORT.
+    pub header: ProfileHeaderLayout,
     pub value: FieldSpec,
 }
 
@@ -249,34 +268,16 @@ impl Layout {
             ),
             (
                 MessageType::ProfileShort,
-                vec![
-                    t,
-                    ps.offset_m,
-                    ps.cyc_cnt,
-                    ps.path_idx,
-                    ps.profile_type,
-                    ps.control_point,
-                    ps.retr,
-                    ps.update,
-                    ps.accuracy,
-                    ps.distance1_m,
-                    ps.value0,
-                    ps.value1,
-                ],
+                [
+                    &[t][..],
+                    &ps.header.fields(),
+                    &[ps.accuracy, ps.distance1_m, ps.value0, ps.value1],
+                ]
+                .concat(),
             ),
             (
                 MessageType::ProfileLong,
-                vec![
-                    t,
-                    pl.offset_m,
-                    pl.cyc_cnt,
-                    pl.path_idx,
-                    pl.profile_type,
-                    pl.control_point,
-                    pl.retr,
-                    pl.update,
-                    pl.value,
-                ],
+                [&[t][..], &pl.header.fields(), &[pl.value]].concat(),
             ),
             (
                 MessageType::MetaData,

@@ -7,7 +7,7 @@
 use crate::field::{Coding, FieldSpec, InvalidCodes};
 use crate::layout::{
     LaneCountsLayout, Layout, LinkAttributesLayout, MetaDataLayout, PositionLayout,
-    ProfileLongLayout, ProfileShortLayout, SegmentLayout, StubLayout,
+    ProfileHeaderLayout, ProfileLongLayout, ProfileShortLayout, SegmentLayout, StubLayout,
 };
 
 /// `physical = (raw + raw_offset) × numerator / denominator` in `unit`.
@@ -57,8 +57,15 @@ const LANE_COUNTS: LaneCountsLayout = LaneCountsLayout {
 };
 
 // Fields both profiles share (spec §2.5, §2.6).
-const PROFILE_TYPE: FieldSpec = FieldSpec::new("profile_type", 35, 5, Coding::Enum);
-const CONTROL_POINT: FieldSpec = FieldSpec::new("control_point", 34, 1, Coding::Flag);
+const PROFILE_HEADER: ProfileHeaderLayout = ProfileHeaderLayout {
+    offset_m: OFFSET,
+    cyc_cnt: CYC_CNT,
+    path_idx: PATH_IDX,
+    profile_type: FieldSpec::new("profile_type", 35, 5, Coding::Enum),
+    control_point: FieldSpec::new("control_point", 34, 1, Coding::Flag),
+    retr: RETR,
+    update: UPDATE,
+};
 
 /// Layout A: the deployed ADASIS v2 CAN layout (spec §2). All positions \[H\].
 pub const LAYOUT_A: Layout = Layout {
@@ -154,26 +161,14 @@ pub const LAYOUT_A: Layout = Layout {
         lane_counts: LANE_COUNTS,
     },
     profile_short: ProfileShortLayout {
-        offset_m: OFFSET,
-        cyc_cnt: CYC_CNT,
-        path_idx: PATH_IDX,
-        profile_type: PROFILE_TYPE,
-        control_point: CONTROL_POINT,
-        retr: RETR,
-        update: UPDATE,
+        header: PROFILE_HEADER,
         accuracy: FieldSpec::new("accuracy", 30, 2, Coding::Integer).not_available(3),
         distance1_m: FieldSpec::new("distance1_m", 20, 10, Coding::Integer).not_available(1023),
         value0: FieldSpec::new("value0", 10, 10, Coding::Integer).not_available(1023),
         value1: FieldSpec::new("value1", 0, 10, Coding::Integer).not_available(1023),
     },
     profile_long: ProfileLongLayout {
-        offset_m: OFFSET,
-        cyc_cnt: CYC_CNT,
-        path_idx: PATH_IDX,
-        profile_type: PROFILE_TYPE,
-        control_point: CONTROL_POINT,
-        retr: RETR,
-        update: UPDATE,
+        header: PROFILE_HEADER,
         value: FieldSpec::new("value", 0, 32, Coding::Integer).not_available(0xFFFF_FFFF),
     },
     meta_data: MetaDataLayout {

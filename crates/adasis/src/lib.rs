@@ -38,6 +38,7 @@ mod message_type;
 mod meta_data;
 mod path_codes;
 mod position;
+mod profile_header;
 mod profile_long;
 mod profile_short;
 mod profile_type;
@@ -59,7 +60,7 @@ pub use crate::field::{Coding, FieldSpec, InvalidCodes};
 pub use crate::frame::{CanId, Frame};
 pub use crate::layout::{
     LaneCountsLayout, Layout, LinkAttributesLayout, MetaDataLayout, PositionLayout,
-    ProfileLongLayout, ProfileShortLayout, SegmentLayout, StubLayout,
+    ProfileHeaderLayout, ProfileLongLayout, ProfileShortLayout, SegmentLayout, StubLayout,
 };
 pub use crate::layout_a::LAYOUT_A;
 pub use crate::message::{decode, encode, Message};

@@ -5,6 +5,7 @@ use serde::Serialize;
 use crate::codec::{Reader, Writer};
 use crate::error::{DecodeError, EncodeError};
 use crate::layout::ProfileLongLayout;
+use crate::profile_header::{with_profile_header, ProfileHeader};
 use crate::profile_type::ProfileLongType;
 
 /// A decoded PROFILE LONG message. The value is the raw 32-bit word whose meaning depends on
@@ -31,16 +32,13 @@ pub struct ProfileLong {
 
 impl ProfileLong {
     pub(crate) fn read(reader: &Reader, layout: &ProfileLongLayout) -> Result<Self, DecodeError> {
-        Ok(ProfileLong {
-            offset_m: reader.optional(&layout.offset_m)?.map(|raw| raw as u16),
-            cyc_cnt: reader.integer(&layout.cyc_cnt)? as u8,
-            path_idx: reader.integer(&layout.path_idx)? as u8,
-            profile_type: reader.code(&layout.profile_type, ProfileLongType::from_code)?,
-            control_point: reader.flag(&layout.control_point),
-            retr: reader.flag(&layout.retr),
-            update: reader.flag(&layout.update),
-            value: reader.optional(&layout.value)?.map(|raw| raw as u32),
-        })
+        let header = ProfileHeader::read(reader, &layout.header, ProfileLongType::from_code)?;
+        Ok(with_profile_header!(
+            ProfileLong {
+                value: reader.optional(&layout.value)?.map(|raw| raw as u32),
+            },
+            header
+        ))
     }
 
     pub(crate) fn write(
@@ -48,18 +46,12 @@ impl ProfileLong {
         writer: &mut Writer,
         layout: &ProfileLongLayout,
     ) -> Result<(), EncodeError> {
-        writer.optional(&layout.offset_m, self.offset_m.map(u64::from))?;
-        writer.integer(&layout.cyc_cnt, u64::from(self.cyc_cnt))?;
-        writer.integer(&layout.path_idx, u64::from(self.path_idx))?;
-        writer.code(
-            &layout.profile_type,
-            self.profile_type,
-            self.profile_type.code(),
+        with_profile_header!(ProfileHeader {}, self).write(
+            writer,
+            &layout.header,
+            ProfileLongType::code,
             ProfileLongType::from_code,
         )?;
-        writer.flag(&layout.control_point, self.control_point);
-        writer.flag(&layout.retr, self.retr);
-        writer.flag(&layout.update, self.update);
         writer.optional(&layout.value, self.value.map(u64::from))
     }
 }

@@ -6,6 +6,7 @@ use crate::codec::{Reader, Writer};
 use crate::curvature;
 use crate::error::{DecodeError, EncodeError};
 use crate::layout::ProfileShortLayout;
+use crate::profile_header::{with_profile_header, ProfileHeader};
 use crate::profile_type::ProfileShortType;
 use crate::slope;
 
@@ -79,20 +80,17 @@ impl ProfileShort {
     }
 
     pub(crate) fn read(reader: &Reader, layout: &ProfileShortLayout) -> Result<Self, DecodeError> {
+        let header = ProfileHeader::read(reader, &layout.header, ProfileShortType::from_code)?;
         let ten = |spec| reader.optional(spec).map(|raw| raw.map(|raw| raw as u16));
-        Ok(ProfileShort {
-            offset_m: ten(&layout.offset_m)?,
-            cyc_cnt: reader.integer(&layout.cyc_cnt)? as u8,
-            path_idx: reader.integer(&layout.path_idx)? as u8,
-            profile_type: reader.code(&layout.profile_type, ProfileShortType::from_code)?,
-            control_point: reader.flag(&layout.control_point),
-            retr: reader.flag(&layout.retr),
-            update: reader.flag(&layout.update),
-            accuracy: reader.optional(&layout.accuracy)?.map(|raw| raw as u8),
-            distance1_m: ten(&layout.distance1_m)?,
-            value0: ten(&layout.value0)?,
-            value1: ten(&layout.value1)?,
-        })
+        Ok(with_profile_header!(
+            ProfileShort {
+                accuracy: reader.optional(&layout.accuracy)?.map(|raw| raw as u8),
+                distance1_m: ten(&layout.distance1_m)?,
+                value0: ten(&layout.value0)?,
+                value1: ten(&layout.value1)?,
+            },
+            header
+        ))
     }
 
     pub(crate) fn write(
@@ -100,18 +98,12 @@ impl ProfileShort {
         writer: &mut Writer,
         layout: &ProfileShortLayout,
     ) -> Result<(), EncodeError> {
-        writer.optional(&layout.offset_m, self.offset_m.map(u64::from))?;
-        writer.integer(&layout.cyc_cnt, u64::from(self.cyc_cnt))?;
-        writer.integer(&layout.path_idx, u64::from(self.path_idx))?;
-        writer.code(
-            &layout.profile_type,
-            self.profile_type,
-            self.profile_type.code(),
+        with_profile_header!(ProfileHeader {}, self).write(
+            writer,
+            &layout.header,
+            ProfileShortType::code,
             ProfileShortType::from_code,
         )?;
-        writer.flag(&layout.control_point, self.control_point);
-        writer.flag(&layout.retr, self.retr);
-        writer.flag(&layout.update, self.update);
         writer.optional(&layout.accuracy, self.accuracy.map(u64::from))?;
         writer.optional(&layout.distance1_m, self.distance1_m.map(u64::from))?;
         writer.optional(&layout.value0, self.value0.map(u64::from))?;

@@ -1,4 +1,5 @@
-//! Groups of fields two messages share: SEGMENT and STUB ([`crate::link_fields`]).
+//! Groups of fields two messages share: SEGMENT and STUB ([`crate::link_fields`]), PROFILE
+//! SHORT and PROFILE LONG ([`crate::profile_header`]).
 //!
 //! The typed messages stay flat (every spec field is a field of the message), so a shared
 //! group is read and written once, on a struct of its own with the fields' names, and

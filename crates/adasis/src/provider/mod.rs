@@ -416,8 +416,8 @@ impl Provider {
             MessageType::Position => &self.layout.position.cyc_cnt,
             MessageType::Segment => &self.layout.segment.cyc_cnt,
             MessageType::Stub => &self.layout.stub.cyc_cnt,
-            MessageType::ProfileShort => &self.layout.profile_short.cyc_cnt,
-            MessageType::ProfileLong => &self.layout.profile_long.cyc_cnt,
+            MessageType::ProfileShort => &self.layout.profile_short.header.cyc_cnt,
+            MessageType::ProfileLong => &self.layout.profile_long.header.cyc_cnt,
             MessageType::MetaData => &self.layout.meta_data.cyc_cnt,
         };
         spec.insert(word, u64::from(counter)).unwrap_or(word)
@@ -428,8 +428,8 @@ impl Provider {
         let spec = match message {
             MessageType::Segment => &self.layout.segment.retr,
             MessageType::Stub => &self.layout.stub.retr,
-            MessageType::ProfileShort => &self.layout.profile_short.retr,
-            MessageType::ProfileLong => &self.layout.profile_long.retr,
+            MessageType::ProfileShort => &self.layout.profile_short.header.retr,
+            MessageType::ProfileLong => &self.layout.profile_long.header.retr,
             MessageType::Position | MessageType::MetaData => return word,
         };
         spec.insert(word, 1).unwrap_or(word)
