@@ -90,9 +90,7 @@ pub(crate) fn cruise(input: &RunInput<'_>, points: &mut ProfileBuffer, state: &m
     loop {
         let index = s.index;
         let speed_mps = larger(s.speed_sq, 0.0).sqrt();
-        let free = points.free_front(index);
-        let free_count = free.len();
-        let slots = &mut free[free_count - index..];
+        let slots = points.free_front(index);
         let mut written = 0;
         for ((&start_m, &cap_mps), slot) in input.boundaries_m[..index]
             .iter()
@@ -100,7 +98,7 @@ pub(crate) fn cruise(input: &RunInput<'_>, points: &mut ProfileBuffer, state: &m
             .zip(slots)
             .rev()
         {
-            // (Not `==`'s negation of `<` and `>`: a NaN must stop the run too.)
+            // (`!=` is true for a NaN speed: it stops the run too.)
             if input.critical_floor_m >= start_m || cap_mps * cap_mps != s.speed_sq {
                 break;
             }
@@ -176,9 +174,7 @@ fn run_on_piece<const CLOSED_FORM: bool>(
     let starts_m = &input.boundaries_m[..index];
     let caps_mps = &input.cruise_speed_mps[..index];
     let slopes = &input.slope_sin_cos[..index];
-    let free = points.free_front(index);
-    let free_count = free.len();
-    let slots = &mut free[free_count - index..];
+    let slots = points.free_front(index);
     // sqrt(u) of the current boundary: computed once, then the point's speed.
     let mut speed_mps = larger(s.speed_sq, 0.0).sqrt();
     let mut end_m = input.boundaries_m[index];
@@ -205,7 +201,8 @@ fn run_on_piece<const CLOSED_FORM: bool>(
         } else {
             s.speed_sq
         };
-        if input.critical_floor_m >= start_m || s.speed_sq >= cap_sq || u >= cap_sq {
+        // (u >= speed_sq: reaching the envelope is one comparison.)
+        if input.critical_floor_m >= start_m || u >= cap_sq {
             break;
         }
         // (`run` found u on the piece, and u only grows: only the upper bound can be left.)

@@ -2,7 +2,8 @@
 //! the buffer towards its start, and read in offset order as one slice.
 //!
 //! Writing from the back saves reversing the profile after the pass (on the benchmark's
-//! 1,000 km horizon, reading and writing 24 MB once more, about a tenth of the pass). The
+//! 1,000 km horizon, reading and writing its 24 MB once more: 10 instructions per segment
+//! of 137 with neutral coasting, measured with callgrind). The
 //! buffer is filled with placeholder points once, when it grows; a pass that reuses it
 //! writes each point once.
 
@@ -78,14 +79,14 @@ impl ProfileBuffer {
         self.buffer[self.start] = point;
     }
 
-    /// The free slots before the points, at least `count` of them: a run that writes up to
-    /// `count` points fills them from the back and then [`Self::commit_front`]s them.
+    /// The `count` free slots just before the points: a run that writes up to `count`
+    /// points fills them from the back and then [`Self::commit_front`]s them.
     #[inline(always)]
     pub(crate) fn free_front(&mut self, count: usize) -> &mut [ProfilePoint] {
         while self.start < count {
             self.grow();
         }
-        &mut self.buffer[..self.start]
+        &mut self.buffer[self.start - count..self.start]
     }
 
     /// Takes the last `count` free slots (written through [`Self::free_front`]) as points.
