@@ -110,6 +110,10 @@ pub(crate) struct PreparedPiece {
     pub closed_form: bool,
     /// The Taylor step's coefficients (pieces with `p / V` or `k V` terms).
     pub taylor: TaylorCoefficients,
+    /// Bound on `|f''|` (`f = du/dx`, derivatives in `u`) over the piece, m^-3 s^2: the
+    /// terms' magnitudes at the piece's lower speed, where each is largest (infinite for a
+    /// piece with `p` or `k` that starts at 0 m/s, 0 on closed-form pieces).
+    pub second_derivative_bound: f64,
     /// As in [`ForcePiece`].
     pub mode: ProfileMode,
 }
@@ -157,6 +161,19 @@ impl TaylorCoefficients {
     }
 }
 
+/// `max |f''|` over `piece` from `lower_speed_sq` up: with `f'' = 2/m (3p/4 u^-5/2 -
+/// k/4 u^-3/2)`, each term's magnitude at the lower bound.
+fn second_derivative_bound(piece: &ForcePiece, lower_speed_sq: f64) -> f64 {
+    if piece.is_closed_form() {
+        return 0.0;
+    }
+    let u = lower_speed_sq.max(0.0);
+    let speed_mps = u.sqrt();
+    (2.0 / piece.effective_mass_kg)
+        * (0.75 * piece.power_w.abs() / (u * u * speed_mps)
+            + 0.25 * piece.linear_n_s_per_m.abs() / (u * speed_mps))
+}
+
 /// A vehicle's retarding-force characteristic with the pedal released: pieces ordered by
 /// speed, plus what the road's slope and rolling resistance act on.
 #[derive(Debug, Clone, PartialEq)]
@@ -191,22 +208,26 @@ impl Retardation {
         let prepared = merged
             .iter()
             .enumerate()
-            .map(|(index, piece)| PreparedPiece {
-                lower_speed_sq: match index {
+            .map(|(index, piece)| {
+                let lower_speed_sq = match index {
                     0 => f64::NEG_INFINITY,
                     _ => merged[index - 1].upper_speed_mps * merged[index - 1].upper_speed_mps,
-                },
-                upper_speed_sq: piece.upper_speed_mps * piece.upper_speed_mps,
-                inverse_mass_per_kg: 1.0 / piece.effective_mass_kg,
-                constant_force_n: piece.constant_force_n,
-                quadratic_n_s2_per_m2: piece.quadratic_n_s2_per_m2,
-                beta_per_m: piece.quadratic_n_s2_per_m2 / piece.effective_mass_kg,
-                inverse_beta_m: piece.effective_mass_kg / piece.quadratic_n_s2_per_m2,
-                power_w: piece.power_w,
-                linear_n_s_per_m: piece.linear_n_s_per_m,
-                closed_form: piece.is_closed_form(),
-                taylor: TaylorCoefficients::of(piece),
-                mode: piece.mode,
+                };
+                PreparedPiece {
+                    lower_speed_sq,
+                    upper_speed_sq: piece.upper_speed_mps * piece.upper_speed_mps,
+                    inverse_mass_per_kg: 1.0 / piece.effective_mass_kg,
+                    constant_force_n: piece.constant_force_n,
+                    quadratic_n_s2_per_m2: piece.quadratic_n_s2_per_m2,
+                    beta_per_m: piece.quadratic_n_s2_per_m2 / piece.effective_mass_kg,
+                    inverse_beta_m: piece.effective_mass_kg / piece.quadratic_n_s2_per_m2,
+                    power_w: piece.power_w,
+                    linear_n_s_per_m: piece.linear_n_s_per_m,
+                    closed_form: piece.is_closed_form(),
+                    taylor: TaylorCoefficients::of(piece),
+                    second_derivative_bound: second_derivative_bound(piece, lower_speed_sq),
+                    mode: piece.mode,
+                }
             })
             .collect();
         Retardation {

@@ -50,32 +50,44 @@ pub(super) fn taylor_step(
     } else {
         Regime::Free
     };
-    // A step that leaves its regime (f crossing 2 d_min or 2 d_max, estimated to first order
-    // in u from f') ends where it does, at the u where f reaches the threshold to first
-    // order; a crossing within 1e-9 of the step from its start switches the regime for the
-    // whole step instead, which bounds the steps at one threshold to a few. The brake
-    // threshold matters most (the net deceleration jumps there); the cap's crossing only
-    // keeps the step's error of the same order as elsewhere.
-    let crossing_sq = |threshold: f64| u + (threshold - f) / f1;
+    // A step that leaves its regime (f crossing 2 d_min or 2 d_max) ends where it does. A
+    // crossing is possible only where f's linear estimate at the step's end, widened by the
+    // bound on f'' over the piece (`margin`), reaches the threshold; then f there is
+    // evaluated exactly and the crossing, if any, located to rounding ([`crossing_sq`]).
+    // A crossing within 1e-9 of the step from its start switches the regime for the whole
+    // step instead, which bounds the steps at one threshold to a few. The brake threshold
+    // matters most: the net deceleration jumps there, and a crossing located to first order
+    // only (as before) put the switch up to 0.7 km/h off in first gear, where f curves most.
+    let margin = |delta_sq: f64| 0.5 * piece.second_derivative_bound * (delta_sq * delta_sq);
     let mut threshold_sq = f64::INFINITY;
     match regime {
-        Regime::Brake if f1 > 0.0 && f + f1 * (brake_sq - u) >= two_min => {
-            let at_sq = crossing_sq(two_min);
-            if at_sq - u > 1e-9 * (brake_sq - u) {
-                threshold_sq = at_sq;
-            } else {
-                regime = Regime::Free;
+        Regime::Brake => {
+            let delta_sq = brake_sq - u;
+            if f + f1 * delta_sq + margin(delta_sq) >= two_min {
+                (regime, threshold_sq) = leave_regime(
+                    FreeLaw::of(piece, road_force_n),
+                    Crossing::upwards(two_min),
+                    u,
+                    f,
+                    brake_sq,
+                    [Regime::Brake, Regime::Free],
+                );
             }
         }
-        Regime::Capped if f1 < 0.0 && f + f1 * (capped_sq - u) <= two_max => {
-            let at_sq = crossing_sq(two_max);
-            if at_sq - u > 1e-9 * (capped_sq - u) {
-                threshold_sq = at_sq;
-            } else {
-                regime = Regime::Free;
+        Regime::Capped => {
+            let delta_sq = capped_sq - u;
+            if f + f1 * delta_sq - margin(delta_sq) <= two_max {
+                (regime, threshold_sq) = leave_regime(
+                    FreeLaw::of(piece, road_force_n),
+                    Crossing::downwards(two_max),
+                    u,
+                    f,
+                    capped_sq,
+                    [Regime::Capped, Regime::Free],
+                );
             }
         }
-        _ => {}
+        Regime::Free => {}
     }
     // The fourth-order Taylor expansion of u(x + h) (derivatives of f in u marked '),
     //   h f + h^2/2 f' f + h^3/6 (f'' f^2 + f'^2 f) + h^4/24 (f''' f^3 + 4 f'' f' f^2 + f'^3 f),
@@ -106,24 +118,31 @@ pub(super) fn taylor_step(
         }
     };
     if regime == Regime::Free {
-        // (A step switched to the free law here has f' of the sign that cannot take it back.)
-        let end_f = f + f1 * (next_sq - u);
-        if f1 < 0.0 && end_f < two_min {
-            let at_sq = crossing_sq(two_min);
-            if at_sq - u > 1e-9 * (next_sq - u) {
-                threshold_sq = at_sq;
+        // (A step switched to the free law above starts beyond its threshold: f there is
+        // outside the free range, so no crossing is searched back.)
+        let delta_sq = next_sq - u;
+        let end_f = f + f1 * delta_sq;
+        let margin_f = margin(delta_sq);
+        let below = end_f - margin_f < two_min;
+        if below || end_f + margin_f > two_max {
+            let (crossing, other) = if below {
+                (Crossing::downwards(two_min), Regime::Brake)
             } else {
-                regime = Regime::Brake;
-                next_sq = brake_sq;
-            }
-        } else if f1 > 0.0 && end_f > two_max {
-            let at_sq = crossing_sq(two_max);
-            if at_sq - u > 1e-9 * (next_sq - u) {
-                threshold_sq = at_sq;
-            } else {
-                regime = Regime::Capped;
-                next_sq = capped_sq;
-            }
+                (Crossing::upwards(two_max), Regime::Capped)
+            };
+            (regime, threshold_sq) = leave_regime(
+                FreeLaw::of(piece, road_force_n),
+                crossing,
+                u,
+                f,
+                next_sq,
+                [Regime::Free, other],
+            );
+            next_sq = match regime {
+                Regime::Brake => brake_sq,
+                Regime::Capped => capped_sq,
+                Regime::Free => next_sq,
+            };
         }
     }
     let mode = match regime {
@@ -165,6 +184,151 @@ pub(super) fn taylor_step(
             reached,
         }
     }
+}
+
+/// `piece`'s free law on a road exerting `road_force_n`, by value (what the regime
+/// changes need, copied out of the piece so that the hot loop's copy of it stays in
+/// registers).
+#[derive(Debug, Clone, Copy)]
+struct FreeLaw {
+    two_inverse_mass: f64,
+    constant_force_n: f64,
+    quadratic_n_s2_per_m2: f64,
+    power_w: f64,
+    linear_n_s_per_m: f64,
+    f1_constant: f64,
+    f1_polynomial: [f64; 2],
+}
+
+impl FreeLaw {
+    #[inline(always)]
+    fn of(piece: &PreparedPiece, road_force_n: f64) -> Self {
+        FreeLaw {
+            two_inverse_mass: piece.taylor.two_inverse_mass,
+            constant_force_n: road_force_n + piece.constant_force_n,
+            quadratic_n_s2_per_m2: piece.quadratic_n_s2_per_m2,
+            power_w: piece.power_w,
+            linear_n_s_per_m: piece.linear_n_s_per_m,
+            f1_constant: piece.taylor.f1_constant,
+            f1_polynomial: piece.taylor.f1_polynomial,
+        }
+    }
+
+    /// `f = du/dx` and its derivative `f'` in u at `u` (above 0), evaluated directly (as
+    /// at a step's start).
+    fn slope(&self, u: f64) -> (f64, f64) {
+        let inverse_u = 1.0 / u;
+        let speed_mps = u.sqrt();
+        let f = self.two_inverse_mass * (self.constant_force_n + self.quadratic_n_s2_per_m2 * u)
+            + speed_mps
+                * (self.two_inverse_mass * (self.power_w + self.linear_n_s_per_m * u) * inverse_u);
+        let f1 = self.f1_constant
+            + speed_mps * (inverse_u * (self.f1_polynomial[0] + self.f1_polynomial[1] * inverse_u));
+        (f, f1)
+    }
+}
+
+/// A threshold of f and the direction in which a step would cross it.
+#[derive(Debug, Clone, Copy)]
+struct Crossing {
+    threshold: f64,
+    rising: bool,
+}
+
+impl Crossing {
+    fn upwards(threshold: f64) -> Self {
+        Crossing {
+            threshold,
+            rising: true,
+        }
+    }
+
+    fn downwards(threshold: f64) -> Self {
+        Crossing {
+            threshold,
+            rising: false,
+        }
+    }
+}
+
+/// A step from `u` (where f is `f`) towards `end_sq` in regime `[current, other]`'s first,
+/// whose f may `crossing` into the second's range: the regime to take the step in and
+/// where it must end (infinite if it need not). A crossing within 1e-9 of the step from
+/// its start switches the regime for the whole step instead, which bounds the steps at one
+/// threshold to a few. (Off the hot path: most steps stay in their regime.)
+#[cold]
+#[inline(never)]
+fn leave_regime(
+    law: FreeLaw,
+    crossing: Crossing,
+    u: f64,
+    f: f64,
+    end_sq: f64,
+    [current, other]: [Regime; 2],
+) -> (Regime, f64) {
+    match crossing_sq(&law, crossing, u, f, end_sq) {
+        Some(at_sq) if at_sq - u > 1e-9 * (end_sq - u) => (current, at_sq),
+        Some(_) => (other, f64::INFINITY),
+        None => (current, f64::INFINITY),
+    }
+}
+
+/// Where the free law's `f` crosses the threshold (upwards if rising, else downwards)
+/// between `from_sq`, where it is `f_from` (at or before the threshold), and `to_sq`, if it
+/// is past the threshold there: the root, to rounding, by Newton's method kept inside the
+/// bracket (bisection where Newton would leave it). `from_sq` itself when `f_from` is the
+/// threshold.
+fn crossing_sq(
+    law: &FreeLaw,
+    Crossing { threshold, rising }: Crossing,
+    from_sq: f64,
+    f_from: f64,
+    to_sq: f64,
+) -> Option<f64> {
+    let sign = if rising { 1.0 } else { -1.0 };
+    // The gap to the threshold, negative before it and positive past it.
+    let gap = |f: f64| sign * (f - threshold);
+    let (f_to, _) = law.slope(to_sq);
+    let (gap_from, gap_to) = (gap(f_from), gap(f_to));
+    // (Written so that a NaN finds no crossing.)
+    let past_at_end = gap_to >= 0.0;
+    if !past_at_end || gap_from > 0.0 {
+        return None;
+    }
+    if gap_from == 0.0 {
+        return Some(from_sq);
+    }
+    if gap_to == 0.0 {
+        return Some(to_sq);
+    }
+    let (mut low_sq, mut high_sq) = (from_sq, to_sq);
+    // Start from the secant through the bracket's ends.
+    let mut x_sq = low_sq + (high_sq - low_sq) * gap_from / (gap_from - gap_to);
+    for _ in 0..100 {
+        let (f_x, f1_x) = law.slope(x_sq);
+        let gap_x = gap(f_x);
+        if gap_x == 0.0 {
+            return Some(x_sq);
+        }
+        if gap_x < 0.0 {
+            low_sq = x_sq;
+        } else {
+            high_sq = x_sq;
+        }
+        let newton_sq = x_sq - (f_x - threshold) / f1_x;
+        let next_sq = if newton_sq > low_sq && newton_sq < high_sq {
+            newton_sq
+        } else {
+            0.5 * (low_sq + high_sq)
+        };
+        let converged = (next_sq - x_sq).abs() <= 4.0 * f64::EPSILON * x_sq
+            || high_sq - low_sq <= 4.0 * f64::EPSILON * high_sq;
+        if converged {
+            return Some(next_sq);
+        }
+        x_sq = next_sq;
+    }
+    Some(x_sq)
 }
 
 #[cfg(test)]
