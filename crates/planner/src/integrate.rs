@@ -17,9 +17,10 @@
 //!   fourth-order Taylor expansion of `u(x)` with analytic derivatives of `d` (the same
 //!   order as RK4, one square root and one division per step), in steps of at most
 //!   [`MAX_STEP_M`]; the regime is decided at the start of each step, and a step that
-//!   leaves it (`d` crossing `min_coasting` or `max`) ends at the crossing, located to first
-//!   order in `u`; the distance to a bound inside a step is the expansion's inverse to third
-//!   order (module `taylor`).
+//!   leaves it (`d` crossing `min_coasting` or `max`) ends at the crossing, located to
+//!   rounding by Newton's method on `d` itself wherever `d`'s linear estimate, widened by a
+//!   bound on its curvature over the piece, reaches the threshold; the distance to a bound
+//!   inside a step is the expansion's inverse to third order (module `taylor`).
 
 mod taylor;
 

@@ -229,12 +229,12 @@ fn sweep(model: DecelerationModelKind, count: usize, seed: u64) {
 
 #[test]
 fn in_gear_coasting_follows_the_reference_across_gears_and_regimes() {
-    sweep(DecelerationModelKind::InGearCoasting, 40, 0x1a_6ea5);
+    sweep(DecelerationModelKind::InGearCoasting, 40, 0x001a_6ea5);
 }
 
 #[test]
 fn exact_regeneration_follows_the_reference_across_gears_and_regimes() {
-    sweep(DecelerationModelKind::ExactRegen, 40, 0x5e6e_4e);
+    sweep(DecelerationModelKind::ExactRegen, 40, 0x005e_6e4e);
 }
 
 /// Low-speed descents in first gear: braking (coasting too weak) until the engine's drag,

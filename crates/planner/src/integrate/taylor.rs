@@ -5,7 +5,9 @@
 //! (brake, free, capped), ending early where it reaches the piece's or the cap's bound or
 //! leaves its regime. Truncation error per step: the expansion's next term,
 //! `h^5 u^(5) / 120`; measured against RK4 with 1 mm steps in
-//! `tests/profile_oracles.rs` (under 1e-6 km/h after 1.3 km).
+//! `tests/profile_oracles.rs` (under 1e-6 km/h after 1.3 km), and against an RK4 that cuts
+//! its steps at regime and gear changes in `tests/integration_sweep.rs` (seeded sweeps and
+//! first-gear descents, within 1e-3 km/h; the RK4's own error there is about 1e-4 km/h).
 
 use super::{smaller, Reached, Regime, Step, Thresholds, MAX_STEP_M};
 use crate::deceleration::PreparedPiece;
