@@ -122,11 +122,13 @@ pub(super) fn taylor_step(
     if regime == Regime::Free {
         // (A step switched to the free law above starts beyond its threshold: f there is
         // outside the free range, so no crossing is searched back.)
-        let delta_sq = next_sq - u;
-        let end_f = f + f1 * delta_sq;
-        let margin_f = margin(delta_sq);
-        let below = end_f - margin_f < two_min;
-        if below || end_f + margin_f > two_max {
+        // The margin for the longest free step (`MAX_STEP_M` at up to twice the capped
+        // rate: f grows within a step), the same for every step of the piece, so that the
+        // hot loop's test is two comparisons with constants.
+        let end_f = f + f1 * (next_sq - u);
+        let margin_f = margin(2.0 * MAX_STEP_M * two_max);
+        let below = end_f < two_min + margin_f;
+        if below || end_f > two_max - margin_f {
             let (crossing, other) = if below {
                 (Crossing::downwards(two_min), Regime::Brake)
             } else {
