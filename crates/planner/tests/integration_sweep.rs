@@ -1,7 +1,8 @@
 //! The backward integration against an independent reference over a seeded sweep of start
-//! speeds, slopes and stretch lengths, for every shipped vehicle and model with speed-
-//! dependent forces (the Taylor-stepped pieces): brake-to-coast switches, gear changes and
-//! the low-gear, low-speed corner where the force curves most.
+//! speeds, slopes and stretch lengths, for every shipped vehicle: neutral coasting (the
+//! closed form) and the models with speed-dependent forces (the Taylor-stepped pieces),
+//! through brake-to-coast switches, gear changes and the low-gear, low-speed corner where
+//! the force curves most.
 //!
 //! Reference: backward RK4 in V with 0.25 mm steps of `dV/dx = d_net(V) / V`, the net
 //! deceleration taken from the vehicle's physics directly (`Vehicle::engine_braking`,
@@ -39,6 +40,7 @@ fn force_and_mass(
             ),
             None => (drag_n, vehicle.effective_mass_kg(), None),
         },
+        DecelerationModelKind::NeutralCoasting => (drag_n, vehicle.effective_mass_kg(), None),
         DecelerationModelKind::ExactRegen => {
             let braking = vehicle
                 .regenerative_braking(speed_mps)
@@ -230,6 +232,11 @@ fn sweep(model: DecelerationModelKind, count: usize, seed: u64) {
 #[test]
 fn in_gear_coasting_follows_the_reference_across_gears_and_regimes() {
     sweep(DecelerationModelKind::InGearCoasting, 40, 0x001a_6ea5);
+}
+
+#[test]
+fn neutral_coasting_follows_the_reference_across_regimes() {
+    sweep(DecelerationModelKind::NeutralCoasting, 40, 0x0e07_4a1c);
 }
 
 #[test]
