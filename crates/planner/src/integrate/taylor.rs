@@ -121,14 +121,19 @@ pub(super) fn taylor_step(
     };
     if regime == Regime::Free {
         // (A step switched to the free law above starts beyond its threshold: f there is
-        // outside the free range, so no crossing is searched back.)
-        // The margin for the longest free step (`MAX_STEP_M` at up to twice the capped
-        // rate: f grows within a step), the same for every step of the piece, so that the
-        // hot loop's test is two comparisons with constants.
+        // outside the free range, so no crossing is searched back.) Over the step f stays
+        // within `margin_f` of its linear course from f to `end_f`: the margin for the
+        // longest free step (`MAX_STEP_M` at up to twice the capped rate, as f grows within
+        // a step), the same for every step of the piece. A crossing of a threshold needs
+        // f (where f' does not point towards it) or `end_f` (where it does) within the
+        // margin of it; written as short-circuit tests in that order (the usual step, f'
+        // pointing away from the brake threshold and f far from both, decides in three
+        // comparisons; one `end_f < low || end_f > high` measured 15-25 % slower).
         let end_f = f + f1 * (next_sq - u);
         let margin_f = margin(2.0 * MAX_STEP_M * two_max);
-        let below = end_f < two_min + margin_f;
-        if below || end_f > two_max - margin_f {
+        let (low, high) = (two_min + margin_f, two_max - margin_f);
+        let below = f < low || (f1 < 0.0 && end_f < low);
+        if below || f > high || (f1 > 0.0 && end_f > high) {
             let (crossing, other) = if below {
                 (Crossing::downwards(two_min), Regime::Brake)
             } else {
