@@ -85,6 +85,6 @@ pub use crate::path_profile::{PathCritical, PathPoint, PathProfile, ReplanReport
 pub use crate::settings::{AdvisorSettings, SettingsError};
 pub use crate::signal_layout::{LayoutError, ShortFrame, SignalLayout, SignalSpec};
 pub use crate::speed_signal::{
-    SpeedFrameError, SpeedSignal, SpeedUnit, UnitError, MAX_PLAUSIBLE_SPEED_MPS,
+    SpeedFrameError, SpeedSignal, SpeedUnit, UnitError, ValueCode, MAX_PLAUSIBLE_SPEED_MPS,
     NEGATIVE_TOLERANCE_MPS,
 };

@@ -2,10 +2,12 @@
 //! each frame of that message into m/s, with the plausibility checks that keep a bad
 //! sample away from the advisor (no IO: the CLI reads the DBC file and the frames).
 //!
-//! A sample is not used when it is not a number, below `-NEGATIVE_TOLERANCE_MPS`
-//! (a signed signal of a car reversing, or a layout read wrong) or above
-//! `MAX_PLAUSIBLE_SPEED_MPS` (typically a "signal not available" code such as all ones).
-//! Slightly negative readings around standstill count as 0.
+//! A sample is not used when its raw value is one of the signal's value codes (the DBC's
+//! `VAL_` entries, such as `8191 "Not available"`: a raw value with a meaning of its own is
+//! not a speed), when it is not a number, below `-NEGATIVE_TOLERANCE_MPS` (a signed signal
+//! of a car reversing, or a layout read wrong) or above `MAX_PLAUSIBLE_SPEED_MPS` (typically
+//! a "signal not available" code the DBC does not list, such as all ones). Slightly
+//! negative readings around standstill count as 0.
 
 use std::fmt;
 
@@ -80,6 +82,14 @@ pub enum SpeedFrameError {
     /// The frame is too short for the signal (the DBC does not describe this bus).
     #[error(transparent)]
     Short(#[from] ShortFrame),
+    /// The raw value is one of the signal's value codes; the sample is not used.
+    #[error("raw value {raw} is the DBC's code \"{description}\" (VAL_), not a speed")]
+    Coded {
+        /// The raw value.
+        raw: i128,
+        /// The code's description in the DBC.
+        description: String,
+    },
     /// The decoded value is not a plausible speed; the sample is not used.
     #[error("decoded speed {value} {unit} ({speed_mps:.3} m/s) is {problem}")]
     Implausible {
@@ -94,19 +104,45 @@ pub enum SpeedFrameError {
     },
 }
 
+/// A raw value with a meaning of its own (a DBC `VAL_` entry of the signal).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct ValueCode {
+    /// The raw value (sign-extended for a signed signal).
+    pub raw: i128,
+    /// What it means.
+    pub description: String,
+}
+
 /// The vehicle speed signal: the CAN id of its message, where the signal sits in the
-/// frame and its unit.
+/// frame, its unit and its value codes.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SpeedSignal {
     id: CanId,
     layout: SignalLayout,
     unit: SpeedUnit,
+    codes: Vec<ValueCode>,
 }
 
 impl SpeedSignal {
-    /// The signal `layout` in `unit`, carried by frames with identifier `id`.
+    /// The signal `layout` in `unit`, carried by frames with identifier `id`, with no value
+    /// codes.
     pub fn new(id: CanId, layout: SignalLayout, unit: SpeedUnit) -> Self {
-        SpeedSignal { id, layout, unit }
+        SpeedSignal {
+            id,
+            layout,
+            unit,
+            codes: Vec::new(),
+        }
+    }
+
+    /// The same signal with `codes`: raw values that are not speeds.
+    pub fn with_codes(self, codes: Vec<ValueCode>) -> Self {
+        SpeedSignal { codes, ..self }
+    }
+
+    /// Its value codes.
+    pub fn codes(&self) -> &[ValueCode] {
+        &self.codes
     }
 
     /// The identifier of the frames that carry it.
@@ -125,9 +161,17 @@ impl SpeedSignal {
     }
 
     /// The speed in `data` (the data bytes of a frame with [`SpeedSignal::id`]), m/s:
-    /// readings from [`NEGATIVE_TOLERANCE_MPS`] below 0 up to 0 are 0; below that, above
-    /// [`MAX_PLAUSIBLE_SPEED_MPS`] or not a number, an error and no sample.
+    /// readings from [`NEGATIVE_TOLERANCE_MPS`] below 0 up to 0 are 0; a value code, a
+    /// reading below that, above [`MAX_PLAUSIBLE_SPEED_MPS`] or not a number, an error and
+    /// no sample.
     pub fn speed_mps(&self, data: &[u8]) -> Result<f64, SpeedFrameError> {
+        let raw = self.layout.raw_value(data)?;
+        if let Some(code) = self.codes.iter().find(|code| code.raw == raw) {
+            return Err(SpeedFrameError::Coded {
+                raw,
+                description: code.description.clone(),
+            });
+        }
         let value = self.layout.value(data)?;
         let speed_mps = self.unit.to_mps(value);
         let implausible = |problem| SpeedFrameError::Implausible {

@@ -1,9 +1,10 @@
 //! The vehicle speed signal: units from the DBC converted to m/s, and the samples that are
-//! not used (negative beyond the tolerance, above any road speed, from a short frame).
+//! not used (value codes, negative beyond the tolerance, above any road speed, from a short
+//! frame).
 
 use rtdas_adasis::{ByteOrder, CanId};
 use rtdas_advisor::{
-    ShortFrame, SignalLayout, SignalSpec, SpeedFrameError, SpeedSignal, SpeedUnit,
+    ShortFrame, SignalLayout, SignalSpec, SpeedFrameError, SpeedSignal, SpeedUnit, ValueCode,
     MAX_PLAUSIBLE_SPEED_MPS, NEGATIVE_TOLERANCE_MPS,
 };
 
@@ -131,4 +132,41 @@ fn implausible_samples_are_refused_and_small_negatives_are_standstill() {
             bytes_needed: 2,
         }))
     );
+}
+
+#[test]
+fn value_codes_are_not_speeds() {
+    let code = |raw: i128, description: &str| ValueCode {
+        raw,
+        description: description.to_owned(),
+    };
+    // Signed raw values: -1 (all ones) and 0x7FFE, both inside the plausible range once
+    // scaled (-0.01 km/h is standstill, 327.66 km/h a road speed) but listed as codes.
+    let signal = signal(0.01, SpeedUnit::KilometresPerHour)
+        .with_codes(vec![code(-1, "Not available"), code(0x7FFE, "Error")]);
+    assert_eq!(signal.codes().len(), 2);
+    for (raw, description) in [(-1_i16, "Not available"), (0x7FFE, "Error")] {
+        let error = signal.speed_mps(&frame(raw)).expect_err("a code");
+        assert_eq!(
+            error,
+            SpeedFrameError::Coded {
+                raw: i128::from(raw),
+                description: description.to_owned(),
+            }
+        );
+        assert_eq!(
+            error.to_string(),
+            format!("raw value {raw} is the DBC's code \"{description}\" (VAL_), not a speed")
+        );
+    }
+    // The values next to them are speeds, as without codes.
+    let plain = self::signal(0.01, SpeedUnit::KilometresPerHour);
+    for raw in [-2_i16, 0, 0x7FFD, i16::MAX] {
+        assert_eq!(signal.speed_mps(&frame(raw)), plain.speed_mps(&frame(raw)));
+    }
+    // A short frame is reported as such, codes or not.
+    assert!(matches!(
+        signal.speed_mps(&[0xFF]),
+        Err(SpeedFrameError::Short(_))
+    ));
 }

@@ -22,7 +22,7 @@ use anyhow::{bail, Context, Result};
 use clap::Args;
 use rtdas_adasis::candump::parse_line;
 use rtdas_adasis::reconstruct::{Reconstructor, ReconstructorConfig};
-use rtdas_advisor::{Advisor, AdvisorSettings, Advisory, CanAdvisor};
+use rtdas_advisor::{Advisor, AdvisorSettings, Advisory, CanAdvisor, SpeedUnit};
 
 use crate::adasis_command::{id_filter, ByteOrderArg};
 use crate::advise_frames::{FrameRouter, Input, NamedSpeedSignal};
@@ -61,10 +61,15 @@ pub struct AdviseArgs {
     pub dbc: Option<PathBuf>,
     /// Take the vehicle's own speed from this signal of the --dbc file, decoded from the
     /// frames of its message in the same log or on the same interface (whatever --id
-    /// says), instead of POSITION's 0.2 m/s steps; its unit km/h, kph, m/s or mph. Example:
+    /// says), instead of POSITION's 0.2 m/s steps; its unit km/h, kph, m/s or mph (else give
+    /// --speed-unit); raw values the DBC describes (VAL_) are codes, not speeds. Example:
     /// --dbc vehicle.dbc --speed-signal VehicleSpeed.Speed
     #[arg(long, value_name = "MESSAGE.SIGNAL", requires = "dbc")]
     pub speed_signal: Option<String>,
+    /// The unit of --speed-signal where the DBC gives none (or none rtdas reads): km/h,
+    /// kph, m/s or mph. Where the DBC gives one, it must agree.
+    #[arg(long, value_name = "UNIT", requires = "speed_signal", value_parser = parse_speed_unit)]
+    pub speed_unit: Option<SpeedUnit>,
     /// Reconstructor settings (TOML; keys as rtdas_adasis::reconstruct::ReconstructorConfig,
     /// docs/adasis.md).
     #[arg(long, value_name = "FILE")]
@@ -82,7 +87,7 @@ pub fn run(args: &AdviseArgs) -> Result<()> {
     let mut advisor = can_advisor(args)?;
     let speed = match (&args.dbc, &args.speed_signal) {
         (Some(dbc), Some(name)) => Some(NamedSpeedSignal {
-            signal: dbc_speed::speed_signal(dbc, name)?,
+            signal: dbc_speed::speed_signal(dbc, name, args.speed_unit)?,
             name: name.clone(),
         }),
         _ => None,
@@ -312,4 +317,9 @@ fn read_interface(interface: &str, router: FrameRouter) -> Result<Receiver<Input
 #[cfg(not(feature = "socketcan"))]
 fn read_interface(interface: &str, _router: FrameRouter) -> Result<Receiver<Input>> {
     bail!("--can-interface {interface}: this rtdas was built without CAN interface support; rebuild with `cargo build --release --features socketcan`, or pipe `candump -L {interface}` into `rtdas advise --candump -`")
+}
+
+/// `--speed-unit`'s value.
+fn parse_speed_unit(text: &str) -> Result<SpeedUnit, String> {
+    SpeedUnit::parse(text).map_err(|error| error.to_string())
 }

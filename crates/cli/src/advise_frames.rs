@@ -74,7 +74,9 @@ impl FrameRouter {
         if let Some(speed) = self.speed.as_ref().filter(|speed| speed.signal.id() == id) {
             return Some(match speed.signal.speed_mps(data) {
                 Ok(speed_mps) => Input::Speed { time_s, speed_mps },
-                Err(error @ SpeedFrameError::Implausible { .. }) => Input::SpeedNotUsed(format!(
+                Err(
+                    error @ (SpeedFrameError::Implausible { .. } | SpeedFrameError::Coded { .. }),
+                ) => Input::SpeedNotUsed(format!(
                     "{}: frame {}: {}: {error}; sample not used",
                     place(),
                     frame_text(id, data),

@@ -1,7 +1,8 @@
 //! The vehicle speed signal of `rtdas advise --dbc FILE --speed-signal MESSAGE.SIGNAL`:
 //! the DBC file read and parsed (`can-dbc`), the message and signal found, and their
-//! layout and unit checked into an [`rtdas_advisor::SpeedSignal`], which decodes the
-//! frames. Every error names the file and says what to change.
+//! layout, unit (or `--speed-unit`'s) and value codes (`VAL_`) checked into an
+//! [`rtdas_advisor::SpeedSignal`], which decodes the frames. Every error names the file and
+//! says what to change.
 
 use std::borrow::Cow;
 use std::fs;
@@ -12,13 +13,14 @@ use can_dbc::{
     Dbc, Message, MessageId, MultiplexIndicator, Signal, SignalExtendedValueType, ValueType,
 };
 use rtdas_adasis::{ByteOrder, CanId};
-use rtdas_advisor::{SignalLayout, SignalSpec, SpeedSignal, SpeedUnit};
+use rtdas_advisor::{SignalLayout, SignalSpec, SpeedSignal, SpeedUnit, ValueCode};
 
 /// How many names an unknown message or signal lists, the closest first.
 const NAMES_LISTED: usize = 8;
 
-/// The speed signal `name` (`MESSAGE.SIGNAL`) of the DBC file at `path`.
-pub fn speed_signal(path: &Path, name: &str) -> Result<SpeedSignal> {
+/// The speed signal `name` (`MESSAGE.SIGNAL`) of the DBC file at `path`, in
+/// `unit_given` (`--speed-unit`) where the DBC gives no speed unit.
+pub fn speed_signal(path: &Path, name: &str, unit_given: Option<SpeedUnit>) -> Result<SpeedSignal> {
     let Some((message_name, signal_name)) = name.split_once('.') else {
         bail!("--speed-signal {name:?} is not MESSAGE.SIGNAL (e.g. VehicleSpeed.Speed)");
     };
@@ -53,7 +55,30 @@ pub fn speed_signal(path: &Path, name: &str) -> Result<SpeedSignal> {
     {
         bail!("{what}: the signal is a floating-point value ({kind:?}, SIG_VALTYPE_); rtdas reads integer signals only");
     }
-    let unit = SpeedUnit::parse(&signal.unit).with_context(|| what.clone())?;
+    let unit = match (SpeedUnit::parse(&signal.unit), unit_given) {
+        (Ok(unit), None) => unit,
+        (Ok(unit), Some(given)) if given == unit => unit,
+        (Ok(_), Some(given)) => bail!(
+            "{what}: the DBC gives its unit as {:?}, and --speed-unit says {given}; leave \
+             --speed-unit out, or correct the DBC",
+            signal.unit
+        ),
+        (Err(_), Some(given)) => given,
+        (Err(error), None) => {
+            bail!(
+                "{what}: {error}; where the DBC lacks the signal's unit, give it with --speed-unit"
+            )
+        }
+    };
+    let codes = dbc
+        .value_descriptions_for_signal(message.id, signal_name)
+        .unwrap_or_default()
+        .iter()
+        .map(|entry| ValueCode {
+            raw: i128::from(entry.id),
+            description: entry.description.clone(),
+        })
+        .collect();
     let spec = SignalSpec {
         start_bit: signal.start_bit,
         length_bits: signal.size,
@@ -66,7 +91,7 @@ pub fn speed_signal(path: &Path, name: &str) -> Result<SpeedSignal> {
         offset: signal.offset,
     };
     let layout = SignalLayout::new(spec, message.size).with_context(|| what.clone())?;
-    Ok(SpeedSignal::new(id, layout, unit))
+    Ok(SpeedSignal::new(id, layout, unit).with_codes(codes))
 }
 
 /// Reads and parses a DBC file: UTF-8 (a byte-order mark is skipped) or, failing that,

@@ -4,53 +4,20 @@
 //! POSITION's 0.2 m/s steps, and the errors and warnings a person sees.
 
 use std::path::PathBuf;
-use std::process::Output;
 
 use serde_json::Value;
 
+#[path = "support/advise_log.rs"]
+mod advise_log;
 mod support;
 
+use advise_log::{advise_with, json_lines, line_at, sample_then, succeeded, timestamp_us, VEHICLE};
 use support::{repo, rtdas_with_stdin as rtdas};
 
 const DBC: &str = "test-data/dbc/vehicle.dbc";
-const VEHICLE: &str = "vehicles/ice-compact.toml";
 const HORIZON: &str = "test-data/horizons/mountain-road.json";
 /// The wheel speed of the frames below: 5000 x 0.01 km/h = 50 km/h, in m/s.
 const WHEEL_MPS: f64 = 50.0 / 3.6;
-
-/// `rtdas advise` of the log `log` on standard input, the speed from `signal` of the DBC
-/// file `dbc`, with `extra` options.
-fn advise_with(dbc: &str, signal: &str, extra: &[&str], log: &str) -> Output {
-    let mut args = vec![
-        "advise",
-        "--candump",
-        "-",
-        "--vehicle",
-        VEHICLE,
-        "--dbc",
-        dbc,
-        "--speed-signal",
-        signal,
-    ];
-    args.extend_from_slice(extra);
-    rtdas(&args, log)
-}
-
-fn succeeded(output: Output) -> Output {
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
-    );
-    output
-}
-
-fn json_lines(output: &Output) -> Vec<Value> {
-    String::from_utf8_lossy(&output.stdout)
-        .lines()
-        .map(|line| serde_json::from_str(line).expect("each line is JSON"))
-        .collect()
-}
 
 /// A file of this test in the temporary folder, removed when dropped.
 struct TempFile(PathBuf);
@@ -69,12 +36,6 @@ impl Drop for TempFile {
     fn drop(&mut self) {
         let _ = std::fs::remove_file(&self.0);
     }
-}
-
-/// The timestamp of a `candump -L` line, in microseconds.
-fn timestamp_us(line: &str) -> u64 {
-    let inner = &line[1..line.find(')').expect("timestamp")];
-    inner.replace('.', "").parse().expect("digits")
 }
 
 /// `log` with a speed frame `frame` (`ID#DATA`) every `period_us` from its first frame's
@@ -267,12 +228,6 @@ fn advice_uses_the_wheel_speed_of_the_dbc_signal() {
     assert!(checked >= 3, "{checked} release points checked");
 }
 
-/// A `candump -L` line at `at_us` (microseconds since the epoch).
-fn line_at(at_us: u64, frame: &str) -> String {
-    let (seconds, micros) = (at_us / 1_000_000, at_us % 1_000_000);
-    format!("({seconds}.{micros:06}) can0 {frame}\n")
-}
-
 /// `test-data/candump/adasis-sample.log` with a 2-byte `VehicleSpeed` frame (0x1388,
 /// 50 km/h) 10 ms after each ADASIS frame.
 fn sample_with_speed() -> String {
@@ -316,19 +271,6 @@ fn speed_frames_are_not_fed_to_the_adasis_decoder_and_pass_the_id_filter() {
         assert_eq!(reconstructor["decode_errors"]["unsupported_type"], 0);
         assert_eq!(reconstructor["decode_errors"]["invalid_code"], 0);
     }
-}
-
-/// The first ADASIS frames of the sample and then `extra` (lines after them).
-fn sample_then(extra: &str) -> String {
-    let sample = std::fs::read_to_string(repo().join("test-data/candump/adasis-sample.log"))
-        .expect("the sample log");
-    let mut text: String = sample
-        .lines()
-        .take(2)
-        .map(|line| format!("{line}\n"))
-        .collect();
-    text.push_str(extra);
-    text
 }
 
 #[test]
@@ -413,7 +355,7 @@ fn dbc_and_signal_errors_say_what_to_change() {
     .expect("write");
     let broken = format!("cannot parse DBC file {}:", unparsable.path());
     // (DBC file, signal, more options, the error)
-    let cases: [(&str, &str, &[&str], &str); 8] = [
+    let cases: [(&str, &str, &[&str], &str); 10] = [
         (unparsable.path(), "VehicleSpeed.Speed", &[], &broken),
         (
             DBC,
@@ -442,7 +384,23 @@ fn dbc_and_signal_errors_say_what_to_change() {
             "Odometer.Distance",
             &[],
             "test-data/dbc/vehicle.dbc: signal Odometer.Distance (message id 321, 4 bytes): unit \
-             \"km\" is not a speed unit rtdas converts (km/h, kph, m/s or mph, any case)",
+             \"km\" is not a speed unit rtdas converts (km/h, kph, m/s or mph, any case); where \
+             the DBC lacks the signal's unit, give it with --speed-unit",
+        ),
+        (
+            DBC,
+            "VehicleSpeed.Speed",
+            &["--speed-unit", "mph"],
+            "test-data/dbc/vehicle.dbc: signal VehicleSpeed.Speed (message id 1F0, 8 bytes): the \
+             DBC gives its unit as \"km/h\", and --speed-unit says mph; leave --speed-unit out, \
+             or correct the DBC",
+        ),
+        (
+            DBC,
+            "VehicleSpeed.Speed",
+            &["--speed-unit", "furlongs"],
+            "invalid value 'furlongs' for '--speed-unit <UNIT>': unit \"furlongs\" is not a \
+             speed unit rtdas converts (km/h, kph, m/s or mph, any case)",
         ),
         (
             DBC,
