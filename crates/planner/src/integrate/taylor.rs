@@ -129,7 +129,7 @@ pub(super) fn taylor_step(
         // margin of it; written as short-circuit tests in that order (the usual step, f'
         // pointing away from the brake threshold and f far from both, decides in three
         // comparisons; one `end_f < low || end_f > high` measured 15-25 % slower). Where
-        // both tests hold (margins over half the gap between the thresholds, 0.5 at most on
+        // both tests hold (margins over half the gap between the thresholds, 0.52 at most on
         // the shipped pieces against 1.45), the brake threshold is searched.
         let end_f = f + f1 * (next_sq - u);
         let margin_f = margin(2.0 * MAX_STEP_M * two_max);
