@@ -4,14 +4,15 @@
 //!
 //! Along a long horizon of short segments nearly every segment is such a step; a run stops
 //! at the first segment that holds a critical point, reaches the envelope, or needs the
-//! general integration (a regime or piece bound inside it, or a step longer than
-//! [`crate::integrate::MAX_STEP_M`] on a piece without closed form). The points written and
-//! the totals are exactly those of the general path.
+//! general integration (a regime or piece bound inside it, a step longer than
+//! [`crate::integrate::MAX_STEP_M`] on a piece without closed form, or a segment longer
+//! than [`crate::profile::PROFILE_POINT_SPACING_M`], which gets points inside it). The
+//! points written and the totals are exactly those of the general path.
 
 use crate::deceleration::{PreparedPiece, Retardation};
 use crate::integrate::{larger, locate, step_on_piece, Thresholds};
 use crate::mode::ProfileMode;
-use crate::profile::ProfilePoint;
+use crate::profile::{ProfilePoint, PROFILE_POINT_SPACING_M};
 use crate::profile_buffer::ProfileBuffer;
 
 /// What a run reads.
@@ -205,6 +206,11 @@ fn run_on_piece<const CLOSED_FORM: bool>(
         if input.critical_floor_m >= start_m || u >= cap_sq {
             break;
         }
+        let length_m = end_m - start_m;
+        // (A longer segment gets points inside it: the general path's.)
+        if CLOSED_FORM && length_m > PROFILE_POINT_SPACING_M {
+            break;
+        }
         // (`run` found u on the piece, and u only grows: only the upper bound can be left.)
         let below_upper = u < piece.upper_speed_sq;
         if !below_upper {
@@ -218,7 +224,7 @@ fn run_on_piece<const CLOSED_FORM: bool>(
             road_force_n,
             u,
             speed_mps,
-            end_m - start_m,
+            length_m,
             cap_sq,
         ) else {
             break;
@@ -233,7 +239,6 @@ fn run_on_piece<const CLOSED_FORM: bool>(
             end.speed_sq
         }
         .sqrt();
-        let length_m = end_m - start_m;
         let mean_speed_mps = 0.5 * (start_speed_mps + speed_mps);
         // (`Pass::push` adds nothing for a zero mean speed; off closed form the speeds are
         // positive.)

@@ -55,7 +55,8 @@ pub struct Plan {
     pub critical_points: Vec<CriticalPoint>,
     /// Release points, by offset.
     pub release_points: Vec<ReleasePoint>,
-    /// The profile, by offset: at every segment boundary, critical point and mode change.
+    /// The profile, by offset: at every segment boundary, critical point and mode change, and
+    /// at most [`crate::profile::PROFILE_POINT_SPACING_M`] apart while it decelerates.
     pub profile: Vec<ProfilePoint>,
     /// Cruise speed per segment (the speed the driver would drive without advice), m/s.
     #[serde(skip)]

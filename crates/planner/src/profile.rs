@@ -8,6 +8,9 @@
 //! speed with the critical speed and continues", seed p. 50); the speed never exceeds the
 //! segment's envelope. Where the integrated speed reaches the envelope, the profile merges
 //! into cruise: going forwards, that is where the driver must release the gas pedal.
+//!
+//! The profile has a point at every segment boundary, critical point and mode change, and
+//! while it decelerates at least every [`PROFILE_POINT_SPACING_M`].
 
 use rtdas_horizon::Horizon;
 use serde::Serialize;
@@ -85,6 +88,17 @@ pub struct BackwardPass {
 /// Relative tolerance under which a critical speed counts as binding (equal to the speed
 /// the pass arrives with).
 const BINDING_TOLERANCE: f64 = 1e-12;
+
+/// Longest stretch between two points of a decelerating profile, m. Between its points the
+/// profile is read by linear interpolation of V^2 (the advisor, the simulator's RTDAS
+/// driver, plots) and its times are summed per stretch; on a 900 m segment holding a whole
+/// coast to a stop (`test-data/horizons/town-and-motorway.json`) points at the segment's
+/// ends only put that interpolation up to 2.3 km/h (neutral) and 8.1 km/h (in gear, across
+/// four gears) off the integrated profile, and the coast's duration 7 % short. With 2 m
+/// (the Taylor steps' length) it is within 0.075 km/h in gear, where a gear change falls
+/// between two points, and 0.003 km/h on the other models (`tests/profile_spacing.rs`); 10 m
+/// left 0.94 km/h at a gear change.
+pub const PROFILE_POINT_SPACING_M: f64 = 2.0;
 
 /// Runs the backward pass. `cruise_speed_mps` has one value per segment (the envelope),
 /// `critical_points` are sorted by offset and lie within the horizon.
@@ -426,6 +440,34 @@ impl Pass {
             return cap_sq;
         }
         if length_m <= 0.0 {
+            return speed_sq;
+        }
+        if length_m > PROFILE_POINT_SPACING_M {
+            // In equal parts of at most the spacing, a point between each two while the
+            // profile decelerates (a cruise stretch needs none).
+            let parts = (length_m / PROFILE_POINT_SPACING_M).ceil() as usize;
+            let mut speed_sq = speed_sq;
+            let mut end_m = from_m;
+            for part in 1..=parts {
+                let start_m = if part == parts {
+                    to_m
+                } else {
+                    from_m - length_m * (part as f64 / parts as f64)
+                };
+                speed_sq = self.integrate(
+                    retardation,
+                    thresholds,
+                    road_force_n,
+                    end_m,
+                    start_m,
+                    speed_sq,
+                    cap_sq,
+                );
+                if part < parts && self.mode_downstream != ProfileMode::Cruise {
+                    self.push(start_m, speed_sq, self.mode_downstream);
+                }
+                end_m = start_m;
+            }
             return speed_sq;
         }
         let mut piece_hint = self.piece_hint;
