@@ -225,7 +225,11 @@ impl SignalLayout {
 
     /// The physical value in `data`, `raw × factor + offset`, in the signal's unit.
     pub fn value(&self, data: &[u8]) -> Result<f64, ShortFrame> {
-        let raw = self.raw_value(data)?;
-        Ok(raw as f64 * self.spec.factor + self.spec.offset)
+        Ok(self.physical(self.raw_value(data)?))
+    }
+
+    /// The physical value of the raw value `raw`, `raw × factor + offset`.
+    pub fn physical(&self, raw: i128) -> f64 {
+        raw as f64 * self.spec.factor + self.spec.offset
     }
 }

@@ -172,7 +172,7 @@ impl SpeedSignal {
                 description: code.description.clone(),
             });
         }
-        let value = self.layout.value(data)?;
+        let value = self.layout.physical(raw);
         let speed_mps = self.unit.to_mps(value);
         let implausible = |problem| SpeedFrameError::Implausible {
             value,
