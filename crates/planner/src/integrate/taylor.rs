@@ -37,12 +37,7 @@ pub(super) fn taylor_step(
     let two_min = 2.0 * thresholds.min_coasting_deceleration_mps2;
     let brake_sq = u + 2.0 * thresholds.braking_deceleration_mps2 * h;
     // f = du/dx = 2 d(u), and f' = df/du.
-    let f_constant = t.two_inverse_mass
-        * (road_force_n + piece.constant_force_n + piece.quadratic_n_s2_per_m2 * u);
-    let f_per_speed = t.two_inverse_mass * (piece.power_w + piece.linear_n_s_per_m * u) * inverse_u;
-    let f = f_constant + speed_mps * f_per_speed;
-    let f1_per_speed = y * (t.f1_polynomial[0] + t.f1_polynomial[1] * y);
-    let f1 = t.f1_constant + speed_mps * f1_per_speed;
+    let (f, f1_per_speed, f1) = FreeLaw::of(piece, road_force_n).terms(u, speed_mps, inverse_u);
     let two_max = 2.0 * thresholds.max_deceleration_mps2;
     let capped_sq = u + two_max * h;
     let mut regime = if f < two_min {
@@ -197,9 +192,9 @@ pub(super) fn taylor_step(
     }
 }
 
-/// `piece`'s free law on a road exerting `road_force_n`, by value (what the regime
-/// changes need, copied out of the piece so that the hot loop's copy of it stays in
-/// registers).
+/// `piece`'s free law on a road exerting `road_force_n`: what the step's start and the
+/// regime changes evaluate, passed by value to the latter (so that the hot loop's copy of
+/// the piece stays in registers).
 #[derive(Debug, Clone, Copy)]
 struct FreeLaw {
     two_inverse_mass: f64,
@@ -225,16 +220,23 @@ impl FreeLaw {
         }
     }
 
-    /// `f = du/dx` and its derivative `f'` in u at `u` (above 0), evaluated directly (as
-    /// at a step's start).
+    /// `f = du/dx`, `f' / V` and `f'` (derivatives in u) at `u`, with `speed_mps = sqrt(u)`
+    /// and `inverse_u = 1/u` given (the step has both already).
+    #[inline(always)]
+    fn terms(&self, u: f64, speed_mps: f64, inverse_u: f64) -> (f64, f64, f64) {
+        let f_constant =
+            self.two_inverse_mass * (self.constant_force_n + self.quadratic_n_s2_per_m2 * u);
+        let f_per_speed =
+            self.two_inverse_mass * (self.power_w + self.linear_n_s_per_m * u) * inverse_u;
+        let f = f_constant + speed_mps * f_per_speed;
+        let f1_per_speed = inverse_u * (self.f1_polynomial[0] + self.f1_polynomial[1] * inverse_u);
+        let f1 = self.f1_constant + speed_mps * f1_per_speed;
+        (f, f1_per_speed, f1)
+    }
+
+    /// `f` and `f'` at `u` (above 0).
     fn slope(&self, u: f64) -> (f64, f64) {
-        let inverse_u = 1.0 / u;
-        let speed_mps = u.sqrt();
-        let f = self.two_inverse_mass * (self.constant_force_n + self.quadratic_n_s2_per_m2 * u)
-            + speed_mps
-                * (self.two_inverse_mass * (self.power_w + self.linear_n_s_per_m * u) * inverse_u);
-        let f1 = self.f1_constant
-            + speed_mps * (inverse_u * (self.f1_polynomial[0] + self.f1_polynomial[1] * inverse_u));
+        let (f, _, f1) = self.terms(u, u.sqrt(), 1.0 / u);
         (f, f1)
     }
 }
