@@ -91,13 +91,14 @@ const BINDING_TOLERANCE: f64 = 1e-12;
 
 /// Longest stretch between two points of a decelerating profile, m. Between its points the
 /// profile is read by linear interpolation of V^2 (the advisor, the simulator's RTDAS
-/// driver, plots) and its times are summed per stretch; on a 900 m segment holding a whole
-/// coast to a stop (`test-data/horizons/town-and-motorway.json`) points at the segment's
-/// ends only put that interpolation up to 2.3 km/h (neutral) and 8.1 km/h (in gear, across
-/// four gears) off the integrated profile, and the coast's duration 7 % short. With 2 m
-/// (the Taylor steps' length) it is within 0.075 km/h in gear, where a gear change falls
-/// between two points, and 0.003 km/h on the other models (`tests/profile_spacing.rs`); 10 m
-/// left 0.94 km/h at a gear change.
+/// driver, plots) and its times are summed per stretch. On a 900 m segment holding a whole
+/// coast to a stop (`test-data/horizons/town-and-motorway.json`), points at the segment's
+/// ends only left that interpolation up to 2.3 km/h (neutral) and 8.1 km/h (in gear, across
+/// four gears) off the same road cut into 10 m segments, and the coast's duration at
+/// 116.7 s where 2 m points give 124.5 s. With 2 m (the Taylor steps' length) it is within
+/// 0.075 km/h of the road cut into 1 m in gear, where a gear change falls between two
+/// points, and 0.003 km/h on the other models (`tests/profile_spacing.rs`); 10 m left
+/// 0.94 km/h at a gear change.
 pub const PROFILE_POINT_SPACING_M: f64 = 2.0;
 
 /// Runs the backward pass. `cruise_speed_mps` has one value per segment (the envelope),
