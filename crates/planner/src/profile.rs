@@ -255,13 +255,11 @@ pub(crate) fn backward_pass_with<const FAST_PATHS: bool>(
     out.departures = departures;
 }
 
-/// A target with the pass's running totals at it.
+/// A target with the profile speed at it (the running totals restart there).
 #[derive(Debug, Clone, Copy)]
 struct TargetMark {
     target: Target,
     speed_mps: f64,
-    elapsed_s: f64,
-    braking_m: f64,
 }
 
 /// The state of the pass between stretches.
@@ -270,12 +268,15 @@ struct Pass {
     /// Retardation piece used last (keeps the piece lookup constant-time).
     piece_hint: usize,
     departures: Vec<Departure>,
-    /// What the current deceleration (if any) slows down for, with the running totals
-    /// where it was set.
+    /// What the current deceleration (if any) slows down for.
     target: Option<TargetMark>,
-    /// Time to drive the profile from the current position to the end, s.
+    /// Time to drive the profile from the current position to the target (or, with no
+    /// target, to the last one or the end), s. Counted from 0 at each target, so that a
+    /// pass started at a binding critical point sums exactly what a pass arriving there
+    /// does.
     elapsed_s: f64,
-    /// Length of brake stretches from the current position to the end, m.
+    /// Length of brake stretches from the current position to the target, m (as
+    /// `elapsed_s`).
     braking_m: f64,
     /// Mode of the stretch just downstream of the current position.
     mode_downstream: ProfileMode,
@@ -340,14 +341,15 @@ impl Pass {
         });
     }
 
-    /// Sets the target to `target`, here, where the profile has `speed_sq`.
+    /// Sets the target to `target`, here, where the profile has `speed_sq`; the running
+    /// totals restart.
     fn aim(&mut self, target: Target, speed_sq: f64) {
         self.target = Some(TargetMark {
             target,
             speed_mps: speed_sq.max(0.0).sqrt(),
-            elapsed_s: self.elapsed_s,
-            braking_m: self.braking_m,
         });
+        self.elapsed_s = 0.0;
+        self.braking_m = 0.0;
     }
 
     /// Records a release at `offset_m` (the last point pushed) if the stretch downstream
@@ -360,8 +362,8 @@ impl Pass {
                     speed_mps: speed_sq.max(0.0).sqrt(),
                     target: mark.target,
                     mode: self.mode_downstream,
-                    duration_s: self.elapsed_s - mark.elapsed_s,
-                    brake_length_m: self.braking_m - mark.braking_m,
+                    duration_s: self.elapsed_s,
+                    brake_length_m: self.braking_m,
                     arrival_speed_mps: mark.speed_mps,
                 });
             }
