@@ -272,8 +272,7 @@ struct Pass {
     target: Option<TargetMark>,
     /// Time to drive the profile from the current position to the target (or, with no
     /// target, to the last one or the end), s. Counted from 0 at each target, so that a
-    /// pass started at a binding critical point sums exactly what a pass arriving there
-    /// does.
+    /// stretch's totals depend on nothing downstream of its target.
     elapsed_s: f64,
     /// Length of brake stretches from the current position to the target, m (as
     /// `elapsed_s`).
