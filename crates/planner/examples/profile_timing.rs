@@ -3,7 +3,10 @@
 //! the reference figures).
 //!
 //! Run: `cargo run --release -p rtdas-planner --example profile_timing [MODEL]`, with
-//! `RTDAS_SEGMENTS` (default 1,000,000) and `RTDAS_REPETITIONS` (default 20).
+//! `RTDAS_SEGMENTS` (default 1,000,000), `RTDAS_CRITICAL_POINTS` (default one per 100
+//! segments, the benchmark's density) and `RTDAS_REPETITIONS` (default 20). Varying the
+//! critical points' density separates the cost of a coasting segment from a cruising one
+//! (`docs/benchmarks.md`, eighth session).
 
 #[path = "../tests/support/shipped.rs"]
 mod shipped;
@@ -15,17 +18,40 @@ use rtdas_planner::style::DriverStyle;
 use rtdas_planner::synthetic::SyntheticHorizon;
 use rtdas_planner::{Planner, ProfileMode};
 
-fn setting(name: &str, default: usize) -> usize {
-    std::env::var(name)
-        .ok()
-        .and_then(|text| text.parse().ok())
-        .unwrap_or(default)
+/// The count in the environment variable `name` (at least `minimum`), `default` if it is
+/// unset.
+fn setting(name: &str, default: usize, minimum: usize) -> Result<usize, String> {
+    let count = match std::env::var(name) {
+        Err(std::env::VarError::NotPresent) => return Ok(default),
+        Err(std::env::VarError::NotUnicode(text)) => {
+            return Err(format!("{name}: {text:?} is not a count"))
+        }
+        Ok(text) => text
+            .parse::<usize>()
+            .map_err(|error| format!("{name}: {text:?} is not a count ({error})"))?,
+    };
+    if count < minimum {
+        return Err(format!("{name}: {count} is below the minimum {minimum}"));
+    }
+    Ok(count)
 }
 
 fn main() {
-    let segments = setting("RTDAS_SEGMENTS", 1_000_000);
-    let repetitions = setting("RTDAS_REPETITIONS", 20);
-    let synthetic = SyntheticHorizon::generate(segments, segments / 100, 0x5eed);
+    let settings = setting("RTDAS_SEGMENTS", 1_000_000, 1).and_then(|segments| {
+        Ok((
+            segments,
+            setting("RTDAS_CRITICAL_POINTS", segments / 100, 0)?,
+            setting("RTDAS_REPETITIONS", 20, 1)?,
+        ))
+    });
+    let (segments, critical_points, repetitions) = match settings {
+        Ok(settings) => settings,
+        Err(error) => {
+            eprintln!("{error}");
+            std::process::exit(2);
+        }
+    };
+    let synthetic = SyntheticHorizon::generate(segments, critical_points, 0x5eed);
     let only = std::env::args().nth(1);
     for (vehicle, model) in shipped::shipped_models() {
         if only.as_deref().is_some_and(|name| name != model.name()) {
