@@ -13,6 +13,7 @@ use clap::{Args, ValueEnum};
 use rtdas_planner::style::DriverStyle;
 use rtdas_simulator::{
     baseline_run, compare, compare_cycle, planner, ChargeBalance, ComparisonSettings,
+    DEFAULT_MIN_SLOW_DOWN_MPS,
 };
 use rtdas_vehicle::Vehicle;
 use serde_json::{json, Value};
@@ -44,6 +45,11 @@ pub struct SimulateArgs {
     /// `--compare`).
     #[arg(long, value_name = "FILE", conflicts_with = "horizon")]
     pub cycle: Option<PathBuf>,
+    /// The shallowest slow-down of `--cycle` the plan advises on, km/h: dips of the cycle's
+    /// speed shallower than this (a GPS log's noise, a cycle's wiggles) get no advice and
+    /// are driven as the cycle drives them. 0 advises on every dip.
+    #[arg(long, value_name = "KMH", default_value_t = DEFAULT_MIN_SLOW_DOWN_MPS * 3.6, requires = "cycle")]
+    pub min_slow_down_kmh: f64,
     /// Which trips of a GPS log `--cycle` drives.
     #[command(flatten)]
     pub trips: TripOptions,
@@ -147,6 +153,12 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     if !(0.0..=1.0).contains(&args.compliance) {
         anyhow::bail!("--compliance {}: must be in [0, 1]", args.compliance);
     }
+    if !(args.min_slow_down_kmh >= 0.0 && args.min_slow_down_kmh.is_finite()) {
+        anyhow::bail!(
+            "--min-slow-down-kmh {}: must be at or above 0",
+            args.min_slow_down_kmh
+        );
+    }
     if !(args.reaction_time_s >= 0.0 && args.reaction_time_s.is_finite()) {
         anyhow::bail!(
             "--reaction-time-s {}: must be at or above 0",
@@ -165,7 +177,10 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let cannot = || format!("cannot simulate {}", args.vehicle.display());
     let hybrid = vehicle.electric_machine().is_some();
     let comparison = match &cycle {
-        Some(cycle) => Some(compare_cycle(&vehicle, cycle, &settings).with_context(cannot)?),
+        Some(cycle) => Some(
+            compare_cycle(&vehicle, cycle, args.min_slow_down_kmh / 3.6, &settings)
+                .with_context(cannot)?,
+        ),
         None if args.compare => Some(compare(&vehicle, &horizon, &settings).with_context(cannot)?),
         None => None,
     };

@@ -281,4 +281,48 @@ fn a_trip_of_the_recorded_gps_log_with_and_without_advice() {
         stderr.contains("'--horizon <FILE>' cannot be used with '--trip <N>'"),
         "{stderr}"
     );
+    // Every dip of the GPS speed advised on: more release points than with the default
+    // (dips shallower than 5 km/h filled), the same trip driven.
+    let every_dip = json_of(&[
+        "simulate",
+        "--cycle",
+        "data/cycles/cmap_4107032_1_2007-05-24.csv",
+        "--trip",
+        "5",
+        "--min-slow-down-kmh",
+        "0",
+        "--vehicle",
+        "vehicles/ice-compact.toml",
+        "--compare",
+        "--format",
+        "json",
+    ]);
+    let releases =
+        |document: &serde_json::Value| document["events"].as_array().expect("events").len();
+    assert!(
+        releases(&every_dip) > releases(&document),
+        "{} release points with every dip, {} without the shallow ones",
+        releases(&every_dip),
+        releases(&document)
+    );
+    assert_eq!(every_dip["baseline"], document["baseline"]);
+    for (bad, message) in [
+        ("-1", "--min-slow-down-kmh -1: must be at or above 0"),
+        ("NaN", "--min-slow-down-kmh NaN: must be at or above 0"),
+    ] {
+        let output = rtdas(&[
+            "simulate",
+            "--cycle",
+            "data/cycles/cmap_4107032_1_2007-05-24.csv",
+            "--trip",
+            "5",
+            &format!("--min-slow-down-kmh={bad}"),
+            "--vehicle",
+            "vehicles/ice-compact.toml",
+            "--compare",
+        ]);
+        assert!(!output.status.success());
+        let stderr = String::from_utf8_lossy(&output.stderr);
+        assert!(stderr.contains(message), "{stderr}");
+    }
 }

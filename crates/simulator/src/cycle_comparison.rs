@@ -7,10 +7,14 @@
 //! any, per step), with a short run-out beyond the end. The planner's envelope ("what the
 //! driver would drive anyway") is, per segment, the higher of the cycle's speeds at its two
 //! ends; its critical points are the cycle's stops and the end of the cycle (speed 0).
-//! Every slow-down of the cycle is an envelope drop the profile meets: a release point
-//! wherever coasting (or regeneration) to the lower speed takes longer than the cycle's
-//! own deceleration, as FASTSim's coast-to-stop maneuver, but with the advisory's
-//! limits (no harder braking than the driver's comfortable braking at the end of a coast).
+//! Every slow-down of the cycle at least [`DEFAULT_MIN_SLOW_DOWN_MPS`] deep (or as set) is
+//! an envelope drop the profile meets: a release point wherever coasting (or regeneration)
+//! to the lower speed takes longer than the cycle's own deceleration, as FASTSim's
+//! coast-to-stop maneuver, but with the advisory's limits (no harder braking than the
+//! driver's comfortable braking at the end of a coast). Shallower dips, a recorded GPS
+//! speed's noise or a cycle's wiggles, are filled in the envelope
+//! ([`crate::slow_downs::fill_shallow_dips`]): no advice for them, and the driver drives
+//! them as the cycle does.
 
 use rtdas_horizon::{Horizon, HorizonError, Segment};
 use rtdas_planner::critical_points::{CriticalKind, CriticalPoint};
@@ -19,10 +23,17 @@ use rtdas_vehicle::Vehicle;
 use crate::comparison::{compare_on, planner, Comparison, ComparisonError, ComparisonSettings};
 use crate::cycle::TimeCycle;
 use crate::distance_trace::DistanceTrace;
+use crate::slow_downs::fill_shallow_dips;
 
 /// Level road beyond the end of the cycle, m (the car stops at the end within the stop
 /// tolerance; the road must not end under it).
 pub const CYCLE_RUN_OUT_M: f64 = 50.0;
+
+/// The shallowest slow-down of a cycle the plan advises on by default, m/s (5 km/h): a
+/// recorded GPS speed varies by 1-3 km/h from one second to the next while the car holds
+/// its speed, and coasting a few seconds to a speed 2 km/h lower is no advice a driver
+/// would take.
+pub const DEFAULT_MIN_SLOW_DOWN_MPS: f64 = 5.0 / 3.6;
 
 /// A stop of the cycle closer than this to its start is where the car stands at the start,
 /// not a critical point, m.
@@ -33,7 +44,8 @@ const START_STOP_M: f64 = 1.0;
 pub struct CycleRoad {
     /// The level road: one segment per moving step, plus the run-out.
     pub horizon: Horizon,
-    /// The envelope: the higher speed at each segment's ends, m/s.
+    /// The envelope: the higher speed at each segment's ends, the trace's dips shallower
+    /// than the set depth filled, m/s.
     pub cruise_speed_mps: Vec<f64>,
     /// The cycle's stops and its end, in offset order.
     pub critical_points: Vec<CriticalPoint>,
@@ -41,9 +53,15 @@ pub struct CycleRoad {
 
 impl CycleRoad {
     /// The road of `trace` (a cycle's [`DistanceTrace::from_time_cycle`]) with the grade
-    /// `grade_at(offset_m)` (rise over run) of each segment at its start.
-    pub fn new(trace: &DistanceTrace, grade_at: impl Fn(f64) -> f64) -> Result<Self, HorizonError> {
-        let (offsets_m, speeds_mps) = (trace.offset_m(), trace.speed_mps());
+    /// `grade_at(offset_m)` (rise over run) of each segment at its start, advising on the
+    /// slow-downs at least `min_slow_down_mps` deep.
+    pub fn new(
+        trace: &DistanceTrace,
+        grade_at: impl Fn(f64) -> f64,
+        min_slow_down_mps: f64,
+    ) -> Result<Self, HorizonError> {
+        let offsets_m = trace.offset_m();
+        let speeds_mps = fill_shallow_dips(trace.speed_mps(), min_slow_down_mps);
         let mut segments = Vec::with_capacity(offsets_m.len());
         let mut cruise_speed_mps = Vec::with_capacity(offsets_m.len());
         for i in 1..offsets_m.len() {
@@ -87,11 +105,12 @@ impl CycleRoad {
     }
 }
 
-/// Runs `cycle` as a distance-based trace with and without the advice (see the module
-/// documentation).
+/// Runs `cycle` as a distance-based trace with and without the advice on its slow-downs at
+/// least `min_slow_down_mps` deep (see the module documentation).
 pub fn compare_cycle(
     vehicle: &Vehicle,
     cycle: &TimeCycle,
+    min_slow_down_mps: f64,
     settings: &ComparisonSettings,
 ) -> Result<Comparison, ComparisonError> {
     let trace = DistanceTrace::from_time_cycle(cycle)?;
@@ -108,7 +127,8 @@ pub fn compare_cycle(
         let step = reached_m.partition_point(|&reached| reached <= at_m);
         grade.get(step + 1).copied().unwrap_or(0.0)
     };
-    let road = CycleRoad::new(&trace, grade_at).map_err(ComparisonError::Road)?;
+    let road =
+        CycleRoad::new(&trace, grade_at, min_slow_down_mps).map_err(ComparisonError::Road)?;
     let plan = planner(vehicle, settings)?.plan_with(
         &road.horizon,
         road.cruise_speed_mps,

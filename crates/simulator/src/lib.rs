@@ -42,6 +42,7 @@ pub mod powertrain;
 pub mod road;
 pub mod rtdas_driver;
 pub mod simulation;
+pub mod slow_downs;
 pub mod speed_target;
 pub mod totals;
 pub mod trace;
@@ -57,7 +58,7 @@ pub use crate::comparison::{
     ComparisonSettings,
 };
 pub use crate::cycle::{CycleSample, TimeCycle};
-pub use crate::cycle_comparison::{compare_cycle, CycleRoad};
+pub use crate::cycle_comparison::{compare_cycle, CycleRoad, DEFAULT_MIN_SLOW_DOWN_MPS};
 pub use crate::cycle_csv::{CycleLayout, MPS_PER_MPH};
 pub use crate::cycle_error::{CycleError, CycleLocation, CycleProblem};
 pub use crate::cycle_trips::{

@@ -8,7 +8,7 @@ mod support;
 
 use rtdas_planner::style::DriverStyle;
 use rtdas_planner::CoastMode;
-use rtdas_simulator::{ComparisonSettings, StopSettings};
+use rtdas_simulator::{ComparisonSettings, CycleSample, StopSettings, TimeCycle};
 
 use support::{cycle, vehicle};
 
@@ -25,8 +25,13 @@ fn udds_and_hwfet_with_and_without_the_advice_as_distance_traces() {
         ] {
             let mut settings = ComparisonSettings::new(vehicle, DriverStyle::normal());
             settings.coast_mode = coast_mode;
-            let comparison =
-                rtdas_simulator::compare_cycle(vehicle, &cycle, &settings).expect("comparison");
+            let comparison = rtdas_simulator::compare_cycle(
+                vehicle,
+                &cycle,
+                rtdas_simulator::DEFAULT_MIN_SLOW_DOWN_MPS,
+                &settings,
+            )
+            .expect("comparison");
             let (baseline, rtdas) = (&comparison.baseline, &comparison.rtdas);
             let advised: Vec<_> = comparison.events.iter().filter(|e| e.advised).collect();
             // Below the creep speed of the baseline's stop approach (2 m/s) the cycle's
@@ -82,4 +87,63 @@ fn udds_and_hwfet_with_and_without_the_advice_as_distance_traces() {
             }
         }
     }
+}
+
+/// A cycle in 1 s samples: 0 to 60 km/h, a dip of 3 km/h (57) and back, a slow-down to
+/// 30 km/h and back, a stop; each speed held long enough for the advice to matter.
+fn two_dips() -> TimeCycle {
+    let mut speeds_kmh: Vec<f64> = Vec::new();
+    let ramp_to = |speeds: &mut Vec<f64>, to_kmh: f64, hold_s: usize| {
+        let from_kmh = speeds.last().copied().unwrap_or(0.0);
+        let steps = ((to_kmh - from_kmh).abs() / 5.0).ceil().max(1.0) as usize;
+        for step in 1..=steps {
+            speeds.push(from_kmh + (to_kmh - from_kmh) * step as f64 / steps as f64);
+        }
+        speeds.extend(std::iter::repeat(to_kmh).take(hold_s));
+    };
+    speeds_kmh.push(0.0);
+    ramp_to(&mut speeds_kmh, 60.0, 60);
+    ramp_to(&mut speeds_kmh, 57.0, 5);
+    ramp_to(&mut speeds_kmh, 60.0, 60);
+    ramp_to(&mut speeds_kmh, 30.0, 20);
+    ramp_to(&mut speeds_kmh, 60.0, 60);
+    ramp_to(&mut speeds_kmh, 0.0, 0);
+    let samples: Vec<CycleSample> = speeds_kmh
+        .iter()
+        .enumerate()
+        .map(|(second, &kmh)| CycleSample {
+            time_s: second as f64,
+            speed_mps: kmh / 3.6,
+            grade: 0.0,
+        })
+        .collect();
+    TimeCycle::new(&samples).expect("a valid cycle")
+}
+
+#[test]
+fn dips_shallower_than_the_setting_get_no_advice() {
+    let golf = vehicle("ice-compact");
+    let cycle = two_dips();
+    let settings = ComparisonSettings::new(&golf, DriverStyle::normal());
+    // The critical speeds the plan advises on, km/h, rounded.
+    let advised_kmh = |min_slow_down_mps: f64| -> Vec<i64> {
+        let comparison =
+            rtdas_simulator::compare_cycle(&golf, &cycle, min_slow_down_mps, &settings)
+                .expect("comparison");
+        comparison
+            .events
+            .iter()
+            .map(|event| event.critical_speed_kmh.round() as i64)
+            .collect()
+    };
+    // Every dip: the 3 km/h one, the slow-down to 30 and the stop.
+    assert_eq!(advised_kmh(0.0), [57, 30, 0]);
+    // The default (5 km/h) and 20 km/h: the dip of 3 km/h is filled.
+    assert_eq!(
+        advised_kmh(rtdas_simulator::DEFAULT_MIN_SLOW_DOWN_MPS),
+        [30, 0]
+    );
+    assert_eq!(advised_kmh(20.0 / 3.6), [30, 0]);
+    // Deeper than the slow-down to 30 (a drop of 30 km/h): only the stop is left.
+    assert_eq!(advised_kmh(31.0 / 3.6), [0]);
 }
