@@ -29,10 +29,11 @@ use crate::slow_downs::fill_shallow_dips;
 /// tolerance; the road must not end under it).
 pub const CYCLE_RUN_OUT_M: f64 = 50.0;
 
-/// The shallowest slow-down of a cycle the plan advises on by default, m/s (5 km/h): a
-/// recorded GPS speed varies by 1-3 km/h from one second to the next while the car holds
-/// its speed, and coasting a few seconds to a speed 2 km/h lower is no advice a driver
-/// would take.
+/// The shallowest slow-down of a cycle the plan advises on by default, m/s (5 km/h). The
+/// bundled GPS log (`data/cycles/cmap_4107032_1_2007-05-24.csv`) changes speed from one
+/// second to the next by 0.7 km/h (median) and 3.3 km/h (90th percentile) above 30 km/h,
+/// and 95 of its 162 dips above a standstill are shallower than 5 km/h; coasting a few
+/// seconds to a speed 2 km/h lower is no advice a driver would take.
 pub const DEFAULT_MIN_SLOW_DOWN_MPS: f64 = 5.0 / 3.6;
 
 /// A stop of the cycle closer than this to its start is where the car stands at the start,
