@@ -126,6 +126,8 @@ impl CompareOptions {
 
 /// Runs `rtdas simulate`.
 pub fn run(args: &SimulateArgs) -> Result<()> {
+    non_negative("--min-slow-down-kmh", args.min_slow_down_kmh)?;
+    non_negative("--reaction-time-s", args.reaction_time_s)?;
     let cycle = match &args.cycle {
         Some(path) => {
             if !args.compare {
@@ -152,18 +154,6 @@ pub fn run(args: &SimulateArgs) -> Result<()> {
     let vehicle = load::vehicle(&args.vehicle)?;
     if !(0.0..=1.0).contains(&args.compliance) {
         anyhow::bail!("--compliance {}: must be in [0, 1]", args.compliance);
-    }
-    if !(args.min_slow_down_kmh >= 0.0 && args.min_slow_down_kmh.is_finite()) {
-        anyhow::bail!(
-            "--min-slow-down-kmh {}: must be at or above 0",
-            args.min_slow_down_kmh
-        );
-    }
-    if !(args.reaction_time_s >= 0.0 && args.reaction_time_s.is_finite()) {
-        anyhow::bail!(
-            "--reaction-time-s {}: must be at or above 0",
-            args.reaction_time_s
-        );
     }
     let mut settings = args
         .options
@@ -292,6 +282,14 @@ fn write_tables(out: &mut impl Write, document: &Value) -> Result<()> {
             ]);
         }
         write!(out, "\n{}", events.render())?;
+    }
+    Ok(())
+}
+
+/// An error naming `flag` unless `value` is finite and at or above 0.
+fn non_negative(flag: &str, value: f64) -> Result<()> {
+    if !(value >= 0.0 && value.is_finite()) {
+        anyhow::bail!("{flag} {value}: must be at or above 0");
     }
     Ok(())
 }

@@ -39,11 +39,11 @@ pub fn fill_shallow_dips(speeds_mps: &[f64], min_depth_mps: f64) -> Vec<f64> {
         .collect();
     // Highest spill level first: a dip inside a filled one lies wholly inside it (the
     // stretches below two levels around two points are nested or apart), so each point is
-    // painted once and a dip whose minimum is painted already is skipped.
+    // filled once and a dip whose minimum is filled already (raised above its speed) is
+    // skipped.
     dips.sort_by(|a, b| b.0.total_cmp(&a.0).then(a.1.cmp(&b.1)));
-    let mut painted = vec![false; speeds_mps.len()];
     for (spill_mps, index) in dips {
-        if painted[index] {
+        if filled[index] > speeds_mps[index] {
             continue;
         }
         let mut start = index;
@@ -54,10 +54,8 @@ pub fn fill_shallow_dips(speeds_mps: &[f64], min_depth_mps: f64) -> Vec<f64> {
         while end + 1 < speeds_mps.len() && speeds_mps[end + 1] < spill_mps {
             end += 1;
         }
-        for speed in &mut filled[start..=end] {
-            *speed = speed.max(spill_mps);
-        }
-        painted[start..=end].fill(true);
+        // (Every point there lies below the spill level and is not filled yet.)
+        filled[start..=end].fill(spill_mps);
     }
     filled
 }

@@ -125,8 +125,8 @@ fn dips_shallower_than_the_setting_get_no_advice() {
     let golf = vehicle("ice-compact");
     let cycle = two_dips();
     let settings = ComparisonSettings::new(&golf, DriverStyle::normal());
-    // The critical speeds the plan advises on, km/h, rounded.
-    let advised_kmh = |min_slow_down_mps: f64| -> Vec<i64> {
+    // The critical speeds of the plan's release points, km/h, rounded.
+    let released_for_kmh = |min_slow_down_mps: f64| -> Vec<i64> {
         let comparison =
             rtdas_simulator::compare_cycle(&golf, &cycle, min_slow_down_mps, &settings)
                 .expect("comparison");
@@ -137,13 +137,13 @@ fn dips_shallower_than_the_setting_get_no_advice() {
             .collect()
     };
     // Every dip: the 3 km/h one, the slow-down to 30 and the stop.
-    assert_eq!(advised_kmh(0.0), [57, 30, 0]);
+    assert_eq!(released_for_kmh(0.0), [57, 30, 0]);
     // The default (5 km/h) and 20 km/h: the dip of 3 km/h is filled.
     assert_eq!(
-        advised_kmh(rtdas_simulator::DEFAULT_MIN_SLOW_DOWN_MPS),
+        released_for_kmh(rtdas_simulator::DEFAULT_MIN_SLOW_DOWN_MPS),
         [30, 0]
     );
-    assert_eq!(advised_kmh(20.0 / 3.6), [30, 0]);
+    assert_eq!(released_for_kmh(20.0 / 3.6), [30, 0]);
     // Deeper than the slow-down to 30 (a drop of 30 km/h): only the stop is left.
-    assert_eq!(advised_kmh(31.0 / 3.6), [0]);
+    assert_eq!(released_for_kmh(31.0 / 3.6), [0]);
 }

@@ -14,26 +14,17 @@ fn check(speeds: &[f64], depth: f64, expected: &[f64]) {
     );
 }
 
+/// A dip of 2 between walls of 10 and 9, stops either side.
+const DIP: &[f64] = &[0.0, 10.0, 8.0, 9.0, 0.0];
+
 #[test]
 fn hand_worked_traces() {
     let cases: &[(&[f64], f64, &[f64])] = &[
-        // A dip of 2 between walls of 10 and 9: filled to 9 at depth 3, kept at depth 2.
-        (
-            &[0.0, 10.0, 8.0, 9.0, 0.0],
-            3.0,
-            &[0.0, 10.0, 9.0, 9.0, 0.0],
-        ),
-        (
-            &[0.0, 10.0, 8.0, 9.0, 0.0],
-            1.0,
-            &[0.0, 10.0, 8.0, 9.0, 0.0],
-        ),
+        // `DIP` filled to 9 at depth 3, kept at depth 1.
+        (DIP, 3.0, &[0.0, 10.0, 9.0, 9.0, 0.0]),
+        (DIP, 1.0, DIP),
         // The depth is measured from the lower wall: 9 - 8 = 1 < 2.
-        (
-            &[0.0, 10.0, 8.0, 9.0, 0.0],
-            2.0,
-            &[0.0, 10.0, 9.0, 9.0, 0.0],
-        ),
+        (DIP, 2.0, &[0.0, 10.0, 9.0, 9.0, 0.0]),
         // A wiggle on the way down to a stop: filled; the stop is deep and stays.
         (
             &[0.0, 20.0, 15.0, 16.0, 5.0, 0.0, 20.0, 0.0],
@@ -71,21 +62,9 @@ fn hand_worked_traces() {
         (&[12.0, 11.0, 13.0], 5.0, &[12.0, 11.0, 13.0]),
         (&[13.0, 11.0, 12.0], 5.0, &[13.0, 11.0, 12.0]),
         // No depth, a negative one or NaN: nothing filled.
-        (
-            &[0.0, 10.0, 8.0, 9.0, 0.0],
-            0.0,
-            &[0.0, 10.0, 8.0, 9.0, 0.0],
-        ),
-        (
-            &[0.0, 10.0, 8.0, 9.0, 0.0],
-            -1.0,
-            &[0.0, 10.0, 8.0, 9.0, 0.0],
-        ),
-        (
-            &[0.0, 10.0, 8.0, 9.0, 0.0],
-            f64::NAN,
-            &[0.0, 10.0, 8.0, 9.0, 0.0],
-        ),
+        (DIP, 0.0, DIP),
+        (DIP, -1.0, DIP),
+        (DIP, f64::NAN, DIP),
         // Degenerate traces.
         (&[], 3.0, &[]),
         (&[5.0], 3.0, &[5.0]),
