@@ -56,7 +56,7 @@ pub enum Command {
     ///
     /// Example: rtdas simulate --route andorra-la-vella--pas-de-la-casa --vehicle vehicles/ice-compact.toml --compare
     Simulate(SimulateArgs),
-    /// ADASIS v2 over CAN: decode candump logs.
+    /// ADASIS v2 over CAN: decode candump logs, or encode a horizon as the frames a provider sends.
     #[command(subcommand)]
     Adasis(AdasisCommand),
     /// Advise in real time from ADASIS v2 frames: a candump log, standard input or a CAN
