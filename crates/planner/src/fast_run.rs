@@ -191,6 +191,7 @@ fn run_on_piece<const CLOSED_FORM: bool>(
         return false;
     }
     let (mut elapsed_s, mut braking_m) = (s.elapsed_s, s.braking_m);
+    let thresholds = &input.thresholds.for_piece(piece);
     // (Zipped forwards, then reversed: one index for all four, the slices being of one
     // length.)
     for (((&start_m, &cap_mps), &[sin_alpha, cos_alpha]), slot) in
@@ -220,7 +221,7 @@ fn run_on_piece<const CLOSED_FORM: bool>(
         let road_force_n = input.retardation.road_force_n(sin_alpha, cos_alpha);
         let Some(end) = step_on_piece::<CLOSED_FORM>(
             piece,
-            input.thresholds,
+            thresholds,
             road_force_n,
             u,
             speed_mps,

@@ -32,7 +32,8 @@ use crate::mode::ProfileMode;
 pub const MAX_STEP_M: f64 = 2.0;
 
 /// The deceleration limits the integration applies, m/s^2 (all positive, validated by the
-/// planner: `min_coasting < max`, `braking > 0`).
+/// planner: `min_coasting < max`, `braking > 0`). On pieces below the coasting window the
+/// integration uses [`Thresholds::for_piece`]'s limits instead.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Thresholds {
     /// Coasting slower than this is replaced by braking, m/s^2.
@@ -41,6 +42,27 @@ pub struct Thresholds {
     pub braking_deceleration_mps2: f64,
     /// Cap on the net deceleration of coast and regen stretches, m/s^2.
     pub max_deceleration_mps2: f64,
+}
+
+impl Thresholds {
+    /// The limits on `piece`: these, or below the coasting window
+    /// ([`PreparedPiece::below_coasting_window`]) the window's: neither coasting nor braking
+    /// slower than the comfortable braking rate or the cap, whichever is lower. There the
+    /// free regime's range is that rate to the cap, a single value when the two are equal
+    /// (where brake and capped stretches then have the same rate).
+    #[inline(always)]
+    pub(crate) fn for_piece(&self, piece: &PreparedPiece) -> Thresholds {
+        if piece.below_coasting_window {
+            let rate = smaller(self.braking_deceleration_mps2, self.max_deceleration_mps2);
+            Thresholds {
+                min_coasting_deceleration_mps2: rate,
+                braking_deceleration_mps2: rate,
+                max_deceleration_mps2: self.max_deceleration_mps2,
+            }
+        } else {
+            *self
+        }
+    }
 }
 
 /// Where a backward stretch integration ended.
@@ -101,6 +123,7 @@ pub fn integrate_backward(
     let mut current: Option<ProfileMode> = None;
     loop {
         let piece = &pieces[piece_index];
+        let thresholds = &thresholds.for_piece(piece);
         let bound_sq = smaller(piece.upper_speed_sq, cap_speed_sq);
         let remaining_m = length_m - travelled_m;
         let step = if piece.closed_form {
@@ -186,6 +209,7 @@ pub(crate) fn single_step(
     if u >= cap_speed_sq {
         return None;
     }
+    let thresholds = &thresholds.for_piece(piece);
     let end = if piece.closed_form {
         step_on_piece::<true>(
             piece,

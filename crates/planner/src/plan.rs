@@ -70,7 +70,9 @@ impl Planner {
         style: DriverStyle,
         model: DecelerationModelKind,
     ) -> Result<Self, PlanError> {
-        let retardation = model.retardation(vehicle)?;
+        let retardation = model
+            .retardation(vehicle)?
+            .with_coasting_window(style.min_coasting_speed_mps);
         if style.min_coasting_deceleration_mps2 >= vehicle.max_deceleration_mps2 {
             return Err(PlanError::Thresholds {
                 style: style.name.clone(),

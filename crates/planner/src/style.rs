@@ -16,6 +16,7 @@
 //! name = "cautious"
 //! base = "normal"
 //! comfortable_braking_mps2 = 1.2
+//! min_coasting_speed_kmh = 25  # optional (0 when absent): brake, not coast, below it
 //! signals = "passable"       # or "stop"
 //! signal_speed_kmh = 40      # only with "passable"
 //! ```
@@ -74,6 +75,14 @@ pub struct DriverStyle {
     /// Coasting that decelerates less than this, m/s^2, is not used: the profile brakes
     /// at [`DriverStyle::comfortable_braking_mps2`] there instead.
     pub min_coasting_deceleration_mps2: f64,
+    /// Lower end of the coasting window, m/s: below this speed the profile does not coast
+    /// or regenerate at less than the comfortable braking rate (or the vehicle's maximum
+    /// deceleration, if that is lower); where the car would slow less, it brakes at that
+    /// rate. 0 (the built-in styles) coasts all the way to the critical speed, as the seed
+    /// does; production coasting functions stop at about 25 km/h (BMW's window is
+    /// 25-160 km/h, `shared/reference/comfort-limits.md`), so that the car does not crawl up
+    /// to a stop at the 0.1 m/s^2 of rolling resistance.
+    pub min_coasting_speed_mps: f64,
     /// Lead between the advice and the release point, s (the release is advised this long
     /// before the car reaches it).
     pub reaction_time_s: f64,

@@ -22,6 +22,7 @@ crossing_speed_kmh = 25
 speed_bump_speed_kmh = 15
 comfortable_braking_mps2 = 1.8
 min_coasting_deceleration_mps2 = 0.1
+min_coasting_speed_kmh = 20
 reaction_time_s = 1.2
 "#;
 
@@ -115,6 +116,10 @@ fn normal_matches_its_documented_defaults() {
     assert_eq!(normal.speed_limit_factor, 1.0);
     assert_eq!(normal.comfortable_braking_mps2, 1.5);
     assert_eq!(normal.min_coasting_deceleration_mps2, 0.05);
+    assert_eq!(
+        normal.min_coasting_speed_mps, 0.0,
+        "the seed coasts all the way"
+    );
     assert_eq!(normal.reaction_time_s, 1.0);
     assert_eq!(normal.min_turn_angle_deg, 20.0);
     assert_eq!(DriverStyle::eco().comfortable_braking_mps2, 1.0);
@@ -149,11 +154,41 @@ fn full_file_loads_in_si_and_round_trips() {
     assert!(close(style.speed_bump_speed_mps, kmh_to_mps(15.0)));
     assert_eq!(style.comfortable_braking_mps2, 1.8);
     assert_eq!(style.min_coasting_deceleration_mps2, 0.1);
+    assert!(close(style.min_coasting_speed_mps, kmh_to_mps(20.0)));
     assert_eq!(style.reaction_time_s, 1.2);
     let text = style.to_toml_string();
     let again = DriverStyle::from_toml_str(&text).expect("written file reads back");
     assert_eq!(again, style);
     assert_eq!(again.to_toml_string(), text);
+    // The coasting window came after the format's first files: a full file may leave it
+    // out, and then has none.
+    let without = DriverStyle::from_toml_str(&FULL.replace("min_coasting_speed_kmh = 20\n", ""))
+        .expect("valid without the window");
+    assert_eq!(without.min_coasting_speed_mps, 0.0);
+    assert_eq!(
+        without,
+        DriverStyle {
+            min_coasting_speed_mps: 0.0,
+            ..style
+        }
+    );
+}
+
+#[test]
+fn base_file_sets_a_coasting_window() {
+    let style = DriverStyle::from_toml_str(
+        "name = \"w\"\nbase = \"normal\"\nmin_coasting_speed_kmh = 25\n",
+    )
+    .expect("valid");
+    assert!(close(style.min_coasting_speed_mps, kmh_to_mps(25.0)));
+    assert_eq!(
+        DriverStyle {
+            min_coasting_speed_mps: 0.0,
+            name: "normal".into(),
+            ..style
+        },
+        DriverStyle::normal()
+    );
 }
 
 #[test]
@@ -216,6 +251,25 @@ fn shipped_example_loads() {
     }
 }
 
+#[test]
+fn shipped_coasting_window_example_is_normal_with_a_25_kmh_window() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../styles/example-coasting-window.toml"
+    );
+    let text = std::fs::read_to_string(path).expect("example style file");
+    let style = DriverStyle::from_toml_str(&text).expect("valid example");
+    assert!(close(style.min_coasting_speed_mps, kmh_to_mps(25.0)));
+    assert_eq!(
+        DriverStyle {
+            name: "normal".into(),
+            min_coasting_speed_mps: 0.0,
+            ..style
+        },
+        DriverStyle::normal()
+    );
+}
+
 /// Replaces `from` by `to` in [`FULL`] (it must be there), loads it and describes a
 /// mismatch with the expected message, if any.
 fn check_rejected(from: &str, to: &str, expected: &str) -> Option<String> {
@@ -262,6 +316,8 @@ fn invalid_full_files_are_rejected_with_key_and_value() {
         ("signals = \"passable\"", "signals = \"stop\"", "signal_speed_kmh = 45: only used with signals = \"passable\""),
         ("signals = \"passable\"", "signals = \"green\"", "signals: unknown variant `green`, expected `stop` or `passable` (line 12, column 11)"),
         ("min_coasting_deceleration_mps2 = 0.1", "min_coasting_deceleration_mps2 = 2.0", "min_coasting_deceleration_mps2 = 2: must be a number in [0, 1] m/s^2"),
+        ("min_coasting_speed_kmh = 20", "min_coasting_speed_kmh = -5", "min_coasting_speed_kmh = -5: must be a number in [0, 300] km/h"),
+        ("min_coasting_speed_kmh = 20", "min_coasting_speed_kmh = \"low\"", "min_coasting_speed_kmh: invalid type: string \"low\", expected f64 (line 18, column 26)"),
         ("comfortable_braking_mps2 = 1.8", "comfortable_braking_mps2 = 0", "comfortable_braking_mps2 = 0: must be a number in (0, 5] m/s^2"),
         ("speed_limit_factor = 0.9", "speed_limit_factor = 2", "speed_limit_factor = 2: must be a number in (0, 1.5]"),
         ("reaction_time_s = 1.2\n", "", "reaction_time_s: missing key: a style file without `base` must set every key"),

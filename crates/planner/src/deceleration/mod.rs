@@ -116,6 +116,10 @@ pub(crate) struct PreparedPiece {
     pub second_derivative_bound: f64,
     /// As in [`ForcePiece`].
     pub mode: ProfileMode,
+    /// The piece lies below the style's coasting window
+    /// ([`crate::style::DriverStyle::min_coasting_speed_mps`]): the integration uses
+    /// [`crate::integrate::Thresholds::for_piece`]'s window rates on it.
+    pub below_coasting_window: bool,
 }
 
 /// `f(u) = du/dx = 2 d(u)` and its first three derivatives in `u = V^2` for a piece
@@ -161,6 +165,63 @@ impl TaylorCoefficients {
     }
 }
 
+/// `pieces` with adjacent pieces of the same law merged: the breakpoints of every gear cut
+/// the speed range, most of them inside another gear's interval, and every piece bound
+/// sends a step through the integration's general loop.
+fn merged_laws(pieces: &[ForcePiece]) -> Vec<ForcePiece> {
+    let mut merged: Vec<ForcePiece> = Vec::with_capacity(pieces.len());
+    for piece in pieces {
+        match merged.last_mut() {
+            Some(last) if last.same_law(piece) => last.upper_speed_mps = piece.upper_speed_mps,
+            _ => merged.push(*piece),
+        }
+    }
+    merged
+}
+
+/// `merged` prepared for the integration, the piece holding `window_mps` (if above 0)
+/// split there and the pieces below it marked as below the coasting window.
+fn prepare(merged: &[ForcePiece], window_mps: f64) -> Vec<PreparedPiece> {
+    let mut pieces: Vec<ForcePiece> = Vec::with_capacity(merged.len() + 1);
+    let mut lower_mps = 0.0;
+    for piece in merged {
+        if window_mps > lower_mps && window_mps < piece.upper_speed_mps {
+            pieces.push(ForcePiece {
+                upper_speed_mps: window_mps,
+                ..*piece
+            });
+        }
+        pieces.push(*piece);
+        lower_mps = piece.upper_speed_mps;
+    }
+    pieces
+        .iter()
+        .enumerate()
+        .map(|(index, piece)| {
+            let lower_speed_sq = match index {
+                0 => f64::NEG_INFINITY,
+                _ => pieces[index - 1].upper_speed_mps * pieces[index - 1].upper_speed_mps,
+            };
+            PreparedPiece {
+                lower_speed_sq,
+                upper_speed_sq: piece.upper_speed_mps * piece.upper_speed_mps,
+                inverse_mass_per_kg: 1.0 / piece.effective_mass_kg,
+                constant_force_n: piece.constant_force_n,
+                quadratic_n_s2_per_m2: piece.quadratic_n_s2_per_m2,
+                beta_per_m: piece.quadratic_n_s2_per_m2 / piece.effective_mass_kg,
+                inverse_beta_m: piece.effective_mass_kg / piece.quadratic_n_s2_per_m2,
+                power_w: piece.power_w,
+                linear_n_s_per_m: piece.linear_n_s_per_m,
+                closed_form: piece.is_closed_form(),
+                taylor: TaylorCoefficients::of(piece),
+                second_derivative_bound: second_derivative_bound(piece, lower_speed_sq),
+                mode: piece.mode,
+                below_coasting_window: piece.upper_speed_mps <= window_mps,
+            }
+        })
+        .collect()
+}
+
 /// `max |f''|` over `piece` from `lower_speed_sq` up: with `f'' = 2/m (3p/4 u^-5/2 -
 /// k/4 u^-3/2)`, each term's magnitude at the lower bound.
 fn second_derivative_bound(piece: &ForcePiece, lower_speed_sq: f64) -> f64 {
@@ -195,47 +256,21 @@ impl Retardation {
         if let Some(last) = pieces.last_mut() {
             last.upper_speed_mps = f64::INFINITY;
         }
-        // Adjacent pieces with the same law (the breakpoints of every gear cut the speed
-        // range, most of them inside another gear's interval) are one piece for the
-        // integration: every piece bound sends a step through the general loop.
-        let mut merged: Vec<ForcePiece> = Vec::with_capacity(pieces.len());
-        for piece in &pieces {
-            match merged.last_mut() {
-                Some(last) if last.same_law(piece) => last.upper_speed_mps = piece.upper_speed_mps,
-                _ => merged.push(*piece),
-            }
-        }
-        let prepared = merged
-            .iter()
-            .enumerate()
-            .map(|(index, piece)| {
-                let lower_speed_sq = match index {
-                    0 => f64::NEG_INFINITY,
-                    _ => merged[index - 1].upper_speed_mps * merged[index - 1].upper_speed_mps,
-                };
-                PreparedPiece {
-                    lower_speed_sq,
-                    upper_speed_sq: piece.upper_speed_mps * piece.upper_speed_mps,
-                    inverse_mass_per_kg: 1.0 / piece.effective_mass_kg,
-                    constant_force_n: piece.constant_force_n,
-                    quadratic_n_s2_per_m2: piece.quadratic_n_s2_per_m2,
-                    beta_per_m: piece.quadratic_n_s2_per_m2 / piece.effective_mass_kg,
-                    inverse_beta_m: piece.effective_mass_kg / piece.quadratic_n_s2_per_m2,
-                    power_w: piece.power_w,
-                    linear_n_s_per_m: piece.linear_n_s_per_m,
-                    closed_form: piece.is_closed_form(),
-                    taylor: TaylorCoefficients::of(piece),
-                    second_derivative_bound: second_derivative_bound(piece, lower_speed_sq),
-                    mode: piece.mode,
-                }
-            })
-            .collect();
+        let prepared = prepare(&merged_laws(&pieces), 0.0);
         Retardation {
             pieces,
             prepared,
             gravity_mass_kg,
             rolling_resistance_coefficient: vehicle.body.rolling_resistance_coefficient,
         }
+    }
+
+    /// The same characteristic with a coasting window below `min_coasting_speed_mps`
+    /// (none at 0): the piece that holds that speed is split there, and the pieces below
+    /// it are marked [`PreparedPiece::below_coasting_window`].
+    pub fn with_coasting_window(mut self, min_coasting_speed_mps: f64) -> Self {
+        self.prepared = prepare(&merged_laws(&self.pieces), min_coasting_speed_mps);
+        self
     }
 
     /// The pieces prepared for integration.

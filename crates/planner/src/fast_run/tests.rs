@@ -134,20 +134,39 @@ fn check(planner: &Planner, synthetic: &SyntheticHorizon, what: &str) -> [usize;
     counts
 }
 
+/// The normal style, and the normal and eco styles with a coasting window (eco's braking
+/// rate is below the cap, normal's equal to it: a free range of one value).
+fn styles() -> Vec<DriverStyle> {
+    let windowed = |style: DriverStyle| DriverStyle {
+        name: format!("{} with a 25 km/h coasting window", style.name),
+        min_coasting_speed_mps: 25.0 / 3.6,
+        ..style
+    };
+    vec![
+        DriverStyle::normal(),
+        windowed(DriverStyle::normal()),
+        windowed(DriverStyle::eco()),
+    ]
+}
+
 #[test]
 fn fast_paths_write_what_the_general_path_writes() {
-    for (vehicle, model) in shipped_models() {
-        let planner = Planner::new(&vehicle, DriverStyle::normal(), model).expect("planner");
-        check(
-            &planner,
-            &SyntheticHorizon::generate(60_000, 600, 7),
-            "benchmark horizon",
-        );
-        let counts = check(&planner, &rough_horizon(0xfa57), "rough horizon");
-        let slowing = counts[ProfileMode::Coast as usize] + counts[ProfileMode::Regen as usize];
-        assert!(
-            counts[ProfileMode::Brake as usize] > 0 && slowing > 1000,
-            "{model:?}: the rough horizon should brake and coast or regenerate: {counts:?}"
-        );
+    for style in styles() {
+        for (vehicle, model) in shipped_models() {
+            let planner = Planner::new(&vehicle, style.clone(), model).expect("planner");
+            let what = |horizon: &str| format!("{horizon}, style {}", style.name);
+            check(
+                &planner,
+                &SyntheticHorizon::generate(60_000, 600, 7),
+                &what("benchmark horizon"),
+            );
+            let counts = check(&planner, &rough_horizon(0xfa57), &what("rough horizon"));
+            let slowing = counts[ProfileMode::Coast as usize] + counts[ProfileMode::Regen as usize];
+            assert!(
+                counts[ProfileMode::Brake as usize] > 0 && slowing > 1000,
+                "{model:?}, {}: the rough horizon should brake and coast or regenerate: {counts:?}",
+                style.name
+            );
+        }
     }
 }

@@ -75,6 +75,7 @@ impl DriverStyle {
             speed_bump_speed_kmh: Some(kmh(self.speed_bump_speed_mps)),
             comfortable_braking_mps2: Some(self.comfortable_braking_mps2),
             min_coasting_deceleration_mps2: Some(self.min_coasting_deceleration_mps2),
+            min_coasting_speed_kmh: Some(kmh(self.min_coasting_speed_mps)),
             reaction_time_s: Some(self.reaction_time_s),
         };
         // Plain numbers, strings and arrays of numbers always serialise.
@@ -104,6 +105,7 @@ impl Builtin {
             speed_bump_speed_kmh: Some(20.0),
             comfortable_braking_mps2: Some(self.comfortable_braking_mps2),
             min_coasting_deceleration_mps2: Some(0.05),
+            min_coasting_speed_kmh: Some(0.0),
             reaction_time_s: Some(1.0),
         }
     }
@@ -152,6 +154,8 @@ struct StyleRecord {
     speed_bump_speed_kmh: Option<f64>,
     comfortable_braking_mps2: Option<f64>,
     min_coasting_deceleration_mps2: Option<f64>,
+    /// Optional even without `base` (added after the format's first files): 0 when absent.
+    min_coasting_speed_kmh: Option<f64>,
     reaction_time_s: Option<f64>,
 }
 
@@ -363,6 +367,7 @@ impl StyleRecord {
             speed_bump_speed_kmh,
             comfortable_braking_mps2,
             min_coasting_deceleration_mps2,
+            min_coasting_speed_kmh,
             reaction_time_s
         ))
     }
@@ -458,6 +463,11 @@ impl StyleRecord {
             )?,
             comfortable_braking_mps2,
             min_coasting_deceleration_mps2,
+            min_coasting_speed_mps: speed(
+                "min_coasting_speed_kmh",
+                Some(self.min_coasting_speed_kmh.unwrap_or(0.0)),
+                SPEED_KMH,
+            )?,
             reaction_time_s: number("reaction_time_s", self.reaction_time_s, REACTION_S)?,
         })
     }
