@@ -2,7 +2,7 @@
 //! along the profile) whose driver honours the planner's release points arrives at each
 //! critical speed within 1 km/h, decelerates within the
 //! plan's limits while advised, and burns less fuel than the same driver without advice
-//! over the same distance.
+//! over the same distance; the conventional car also with a coasting window in the style.
 
 mod support;
 
@@ -35,8 +35,24 @@ struct Outcome {
     holding_time_s: f64,
 }
 
-fn drive(vehicle: &Vehicle, horizon: &Horizon, coast_mode: Option<CoastMode>) -> Outcome {
-    let style = DriverStyle::normal();
+/// The styles the closed loop is checked with: normal, and normal with a 25 km/h coasting
+/// window (`styles/example-coasting-window.toml`).
+fn styles() -> [DriverStyle; 2] {
+    let windowed = DriverStyle {
+        name: "normal with a 25 km/h coasting window".to_string(),
+        min_coasting_speed_mps: 25.0 / 3.6,
+        ..DriverStyle::normal()
+    };
+    [DriverStyle::normal(), windowed]
+}
+
+fn drive(
+    vehicle: &Vehicle,
+    horizon: &Horizon,
+    style: &DriverStyle,
+    coast_mode: Option<CoastMode>,
+) -> Outcome {
+    let style = style.clone();
     let trace = human_trace(horizon, &style, &HumanDriverSettings::default()).expect("trace");
     let baseline = trace_driver(&trace);
     let settings = SimulationSettings::default();
@@ -134,61 +150,78 @@ fn honouring_the_release_points_meets_the_critical_speeds() {
     let golf = vehicle("ice-compact");
     for name in HORIZONS {
         let horizon = horizon(name);
-        let without = drive(&golf, &horizon, None);
+        let without = drive(&golf, &horizon, &DriverStyle::normal(), None);
         for coast_mode in [CoastMode::Neutral, CoastMode::InGear] {
-            let with = drive(&golf, &horizon, Some(coast_mode));
-            let worst_kmh = with
-                .arrivals
-                .iter()
-                .map(|&(_, v, arrival)| (arrival - v).abs() * 3.6)
-                .fold(0.0, f64::max);
-            let saving = 1.0 - with.report.fuel.fuel_j / without.report.fuel.fuel_j;
-            println!(
-                "{name} {coast_mode:?}: {} advices, {} arrivals, holding {:.1} s, worst |arrival - critical| {worst_kmh:.2} km/h, advised max deceleration {:.2} m/s^2; fuel {:.1} g vs {:.1} g ({:+.1} %), time {:.1} s vs {:.1} s ({:+.1} s), distance {:.1} vs {:.1} m, friction brake {:.0} kJ vs {:.0} kJ",
-                with.advices,
-                with.arrivals.len(),
-                with.holding_time_s,
-                with.advised_max_deceleration_mps2,
-                with.report.fuel.fuel_g,
-                without.report.fuel.fuel_g,
-                -saving * 100.0,
-                with.report.time_s,
-                without.report.time_s,
-                with.report.time_s - without.report.time_s,
-                with.report.distance_m,
-                without.report.distance_m,
-                with.report.friction_brake_energy_j / 1e3,
-                without.report.friction_brake_energy_j / 1e3,
-            );
-            for &(offset_m, speed_mps, arrival_mps) in &with.arrivals {
+            // Time lost per style, s.
+            let mut time_lost_s = Vec::new();
+            for style in &styles() {
+                let with = drive(&golf, &horizon, style, Some(coast_mode));
+                let name = format!("{name} ({})", style.name);
+                let worst_kmh = with
+                    .arrivals
+                    .iter()
+                    .map(|&(_, v, arrival)| (arrival - v).abs() * 3.6)
+                    .fold(0.0, f64::max);
+                let saving = 1.0 - with.report.fuel.fuel_j / without.report.fuel.fuel_j;
                 println!(
-                    "  critical point at {offset_m:.1} m: {:.2} km/h, arrived at {:.2} km/h",
-                    speed_mps * 3.6,
-                    arrival_mps * 3.6
+                    "{name} {coast_mode:?}: {} advices, {} arrivals, holding {:.1} s, worst |arrival - critical| {worst_kmh:.2} km/h, advised max deceleration {:.2} m/s^2; fuel {:.1} g vs {:.1} g ({:+.1} %), time {:.1} s vs {:.1} s ({:+.1} s), distance {:.1} vs {:.1} m, friction brake {:.0} kJ vs {:.0} kJ",
+                    with.advices,
+                    with.arrivals.len(),
+                    with.holding_time_s,
+                    with.advised_max_deceleration_mps2,
+                    with.report.fuel.fuel_g,
+                    without.report.fuel.fuel_g,
+                    -saving * 100.0,
+                    with.report.time_s,
+                    without.report.time_s,
+                    with.report.time_s - without.report.time_s,
+                    with.report.distance_m,
+                    without.report.distance_m,
+                    with.report.friction_brake_energy_j / 1e3,
+                    without.report.friction_brake_energy_j / 1e3,
+                );
+                for &(offset_m, speed_mps, arrival_mps) in &with.arrivals {
+                    println!(
+                        "  critical point at {offset_m:.1} m: {:.2} km/h, arrived at {:.2} km/h",
+                        speed_mps * 3.6,
+                        arrival_mps * 3.6
+                    );
+                }
+                assert!(with.advices > 0, "{name}: advice was given");
+                let limit_mps2 = golf
+                    .max_deceleration_mps2
+                    .max(DriverStyle::normal().comfortable_braking_mps2)
+                    + CORRECTION_MPS2;
+                assert!(
+                    with.advised_max_deceleration_mps2 <= limit_mps2 + 1e-3,
+                    "{name} {coast_mode:?}: {} m/s^2 while advised",
+                    with.advised_max_deceleration_mps2
+                );
+                assert_eq!(
+                    with.arrivals.len(),
+                    with.advices,
+                    "{name}: every advice ends at its critical point"
+                );
+                assert!(worst_kmh <= 1.0, "{name} {coast_mode:?}: {worst_kmh} km/h");
+                assert!(
+                    (with.report.distance_m - without.report.distance_m).abs() < 1.0,
+                    "{name}: same distance"
+                );
+                assert!(saving > 0.0, "{name} {coast_mode:?}: saving {saving}");
+                assert!(
+                    with.report.friction_brake_energy_j < without.report.friction_brake_energy_j
+                );
+                time_lost_s.push(with.report.time_s - without.report.time_s);
+            }
+            // On the town horizon the window brakes the last metres to the stops instead
+            // of rolling up to them (docs/validation.md: 152.4 s lost against 79.3 in
+            // neutral, 103.8 against 58.5 in gear).
+            if name == "town-and-motorway" {
+                assert!(
+                    time_lost_s[1] < 0.7 * time_lost_s[0],
+                    "{name} {coast_mode:?}: time lost {time_lost_s:?} s without and with the window"
                 );
             }
-            assert!(with.advices > 0, "{name}: advice was given");
-            let limit_mps2 = golf
-                .max_deceleration_mps2
-                .max(DriverStyle::normal().comfortable_braking_mps2)
-                + CORRECTION_MPS2;
-            assert!(
-                with.advised_max_deceleration_mps2 <= limit_mps2 + 1e-3,
-                "{name} {coast_mode:?}: {} m/s^2 while advised",
-                with.advised_max_deceleration_mps2
-            );
-            assert_eq!(
-                with.arrivals.len(),
-                with.advices,
-                "{name}: every advice ends at its critical point"
-            );
-            assert!(worst_kmh <= 1.0, "{name} {coast_mode:?}: {worst_kmh} km/h");
-            assert!(
-                (with.report.distance_m - without.report.distance_m).abs() < 1.0,
-                "{name}: same distance"
-            );
-            assert!(saving > 0.0, "{name} {coast_mode:?}: saving {saving}");
-            assert!(with.report.friction_brake_energy_j < without.report.friction_brake_energy_j);
         }
     }
 }
@@ -262,9 +295,10 @@ fn a_hybrid_honouring_the_release_points_meets_the_critical_speeds() {
     let hybrid = vehicle("hybrid-thesis");
     for name in HORIZONS {
         let horizon = horizon(name);
-        let without = drive(&hybrid, &horizon, None);
+        let normal = DriverStyle::normal();
+        let without = drive(&hybrid, &horizon, &normal, None);
         // The coasting mode does not apply: a hybrid plans with regeneration.
-        let with = drive(&hybrid, &horizon, Some(CoastMode::Neutral));
+        let with = drive(&hybrid, &horizon, &normal, Some(CoastMode::Neutral));
         let worst_kmh = with
             .arrivals
             .iter()
