@@ -67,6 +67,12 @@ pub(crate) fn run(input: &RunInput<'_>, points: &mut ProfileBuffer, state: &mut 
             // Not reached (`locate` finds the piece holding u); leaves it to the general path.
             break;
         }
+        if piece.below_coasting_window {
+            // Below the coasting window, the general path's (`Thresholds::for_piece`): a
+            // third and fourth instance of the loop, inlined or not, cost the two hot ones
+            // 2-15 % more instructions per segment on the benchmark, which has no such piece.
+            break;
+        }
         let on_piece = if piece.closed_form {
             run_on_piece::<true>(input, points, &mut s, &piece, piece_index)
         } else {
@@ -191,7 +197,7 @@ fn run_on_piece<const CLOSED_FORM: bool>(
         return false;
     }
     let (mut elapsed_s, mut braking_m) = (s.elapsed_s, s.braking_m);
-    let thresholds = &input.thresholds.for_piece(piece);
+    let thresholds = input.thresholds;
     // (Zipped forwards, then reversed: one index for all four, the slices being of one
     // length.)
     for (((&start_m, &cap_mps), &[sin_alpha, cos_alpha]), slot) in

@@ -53,14 +53,19 @@ impl Thresholds {
     #[inline(always)]
     pub(crate) fn for_piece(&self, piece: &PreparedPiece) -> Thresholds {
         if piece.below_coasting_window {
-            let rate = smaller(self.braking_deceleration_mps2, self.max_deceleration_mps2);
-            Thresholds {
-                min_coasting_deceleration_mps2: rate,
-                braking_deceleration_mps2: rate,
-                max_deceleration_mps2: self.max_deceleration_mps2,
-            }
+            self.below_coasting_window()
         } else {
             *self
+        }
+    }
+
+    /// The limits below the coasting window (see [`Thresholds::for_piece`]).
+    pub(crate) fn below_coasting_window(&self) -> Thresholds {
+        let rate = smaller(self.braking_deceleration_mps2, self.max_deceleration_mps2);
+        Thresholds {
+            min_coasting_deceleration_mps2: rate,
+            braking_deceleration_mps2: rate,
+            max_deceleration_mps2: self.max_deceleration_mps2,
         }
     }
 }
@@ -206,10 +211,11 @@ pub(crate) fn single_step(
     let u = larger(speed_sq, 0.0);
     let piece_index = locate(pieces, u, *piece_hint);
     let piece = &pieces[piece_index];
-    if u >= cap_speed_sq {
+    // (Below the coasting window the general loop's, as in the fast runs: a copy of the
+    // step with the window's limits here costs the hot paths instructions.)
+    if u >= cap_speed_sq || piece.below_coasting_window {
         return None;
     }
-    let thresholds = &thresholds.for_piece(piece);
     let end = if piece.closed_form {
         step_on_piece::<true>(
             piece,
