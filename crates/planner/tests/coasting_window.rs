@@ -11,11 +11,10 @@ use rtdas_horizon::units::STANDARD_GRAVITY_MPS2;
 use rtdas_horizon::Horizon;
 use rtdas_planner::style::DriverStyle;
 use rtdas_planner::synthetic::XorShift;
-use rtdas_planner::{DecelerationModelKind, Plan, Planner, ProfileMode};
-use rtdas_vehicle::Vehicle;
+use rtdas_planner::{DecelerationModelKind, Planner, ProfileMode};
 
 use shipped::shipped_models;
-use support::{compact_ice, critical, horizon_of};
+use support::{compact_ice, critical, horizon_of, plan_with_criticals};
 
 /// `style` with a coasting window at `window_kmh`.
 fn windowed(style: DriverStyle, window_kmh: f64) -> DriverStyle {
@@ -23,24 +22,6 @@ fn windowed(style: DriverStyle, window_kmh: f64) -> DriverStyle {
         min_coasting_speed_mps: window_kmh / 3.6,
         ..style
     }
-}
-
-/// Plans `horizon` with a flat envelope of `cruise_kmh` and the given critical points.
-fn plan(
-    vehicle: &Vehicle,
-    model: DecelerationModelKind,
-    style: DriverStyle,
-    horizon: &Horizon,
-    cruise_kmh: f64,
-    criticals: &[(f64, f64)],
-) -> Plan {
-    let planner = Planner::new(vehicle, style, model).expect("planner");
-    let envelope = vec![cruise_kmh / 3.6; horizon.segments().len()];
-    let critical_points = criticals
-        .iter()
-        .map(|&(offset_m, speed_mps)| critical(offset_m, speed_mps))
-        .collect();
-    planner.plan_with(horizon, envelope, critical_points)
 }
 
 #[test]
@@ -79,7 +60,7 @@ fn a_flat_road_stop_brakes_up_to_the_window_and_coasts_from_it() {
     let length_m = 2000.0;
     let horizon = horizon_of(&vec![(100.0, 0.0, Some(90.0)); 20], vec![]);
     let style = windowed(DriverStyle::normal(), 25.0);
-    let result = plan(
+    let result = plan_with_criticals(
         &vehicle,
         DecelerationModelKind::NeutralCoasting,
         style,
@@ -129,7 +110,7 @@ fn a_flat_road_stop_brakes_up_to_the_window_and_coasts_from_it() {
     );
     assert_eq!(release.mode, ProfileMode::Coast);
     // Without the window the same stop is coasted all the way, from much further out.
-    let seed = plan(
+    let seed = plan_with_criticals(
         &vehicle,
         DecelerationModelKind::NeutralCoasting,
         DriverStyle::normal(),

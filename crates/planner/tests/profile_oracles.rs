@@ -6,12 +6,12 @@ use rtdas_horizon::units::{slope_sin_cos, STANDARD_GRAVITY_MPS2};
 use rtdas_horizon::Horizon;
 use rtdas_planner::profile::ProfilePoint;
 use rtdas_planner::style::DriverStyle;
-use rtdas_planner::{DecelerationModelKind, Plan, Planner, ProfileMode};
+use rtdas_planner::{DecelerationModelKind, Plan, ProfileMode};
 use rtdas_vehicle::Vehicle;
 
-use support::{compact_ice, critical, horizon_of, seed_hybrid};
+use support::{compact_ice, horizon_of, plan_with_criticals, seed_hybrid};
 
-/// Plans `horizon` with a flat envelope of `cruise_kmh` and the given critical points.
+/// Plans `horizon` in the normal style (see [`plan_with_criticals`]).
 fn plan(
     vehicle: &Vehicle,
     model: DecelerationModelKind,
@@ -19,13 +19,14 @@ fn plan(
     cruise_kmh: f64,
     criticals: &[(f64, f64)],
 ) -> Plan {
-    let planner = Planner::new(vehicle, DriverStyle::normal(), model).expect("planner");
-    let envelope = vec![cruise_kmh / 3.6; horizon.segments().len()];
-    let critical_points = criticals
-        .iter()
-        .map(|&(offset_m, speed_mps)| critical(offset_m, speed_mps))
-        .collect();
-    planner.plan_with(horizon, envelope, critical_points)
+    plan_with_criticals(
+        vehicle,
+        model,
+        DriverStyle::normal(),
+        horizon,
+        cruise_kmh,
+        criticals,
+    )
 }
 
 /// The profile's lowest speed at `offset_m` (an offset may carry two points).

@@ -228,14 +228,16 @@ fn base_file_overrides_only_its_keys() {
     );
 }
 
+/// The shipped style file `styles/{name}`, loaded.
+fn shipped_style(name: &str) -> DriverStyle {
+    let path = format!("{}/../../styles/{name}", env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|error| panic!("{path}: {error}"));
+    DriverStyle::from_toml_str(&text).unwrap_or_else(|error| panic!("{path}: {error}"))
+}
+
 #[test]
 fn shipped_example_loads() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../styles/example-cautious.toml"
-    );
-    let text = std::fs::read_to_string(path).expect("example style file");
-    let style = DriverStyle::from_toml_str(&text).expect("valid example");
+    let style = shipped_style("example-cautious.toml");
     let normal = DriverStyle::normal();
     assert_eq!(style.name, "cautious");
     assert_eq!(style.signal_policy, SignalPolicy::Stop);
@@ -253,12 +255,7 @@ fn shipped_example_loads() {
 
 #[test]
 fn shipped_coasting_window_example_is_normal_with_a_25_kmh_window() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../styles/example-coasting-window.toml"
-    );
-    let text = std::fs::read_to_string(path).expect("example style file");
-    let style = DriverStyle::from_toml_str(&text).expect("valid example");
+    let style = shipped_style("example-coasting-window.toml");
     assert!(close(style.min_coasting_speed_mps, kmh_to_mps(25.0)));
     assert_eq!(
         DriverStyle {

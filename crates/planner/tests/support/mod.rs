@@ -5,6 +5,8 @@
 
 use rtdas_horizon::{Horizon, PointFeature, Segment};
 use rtdas_planner::critical_points::{CriticalKind, CriticalPoint};
+use rtdas_planner::style::DriverStyle;
+use rtdas_planner::{DecelerationModelKind, Plan, Planner};
 use rtdas_vehicle::{
     Battery, Body, Curve, ElectricMachine, Engine, Fuel, FuelModel, Powertrain, Transmission,
     Vehicle,
@@ -102,4 +104,23 @@ pub fn critical(offset_m: f64, speed_mps: f64) -> CriticalPoint {
         kind: CriticalKind::Stop,
         reason: "test".to_owned(),
     }
+}
+
+/// Plans `horizon` with `style` over a flat envelope of `cruise_kmh` and the given critical
+/// points, (offset_m, speed_mps), instead of the finder's.
+pub fn plan_with_criticals(
+    vehicle: &Vehicle,
+    model: DecelerationModelKind,
+    style: DriverStyle,
+    horizon: &Horizon,
+    cruise_kmh: f64,
+    criticals: &[(f64, f64)],
+) -> Plan {
+    let planner = Planner::new(vehicle, style, model).expect("planner");
+    let envelope = vec![cruise_kmh / 3.6; horizon.segments().len()];
+    let critical_points = criticals
+        .iter()
+        .map(|&(offset_m, speed_mps)| critical(offset_m, speed_mps))
+        .collect();
+    planner.plan_with(horizon, envelope, critical_points)
 }
