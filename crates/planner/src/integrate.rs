@@ -33,7 +33,7 @@ pub const MAX_STEP_M: f64 = 2.0;
 
 /// The deceleration limits the integration applies, m/s^2 (all positive, validated by the
 /// planner: `min_coasting < max`, `braking > 0`). On pieces below the coasting window the
-/// integration uses [`Thresholds::for_piece`]'s limits instead.
+/// integration uses `Thresholds::for_piece`'s limits instead.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Thresholds {
     /// Coasting slower than this is replaced by braking, m/s^2.

@@ -267,7 +267,8 @@ impl Retardation {
 
     /// The same characteristic with a coasting window below `min_coasting_speed_mps`
     /// (none at 0): the piece that holds that speed is split there, and the pieces below
-    /// it are marked [`PreparedPiece::below_coasting_window`].
+    /// it are marked as below the window, where the integration does not coast at less
+    /// than the braking rate.
     pub fn with_coasting_window(mut self, min_coasting_speed_mps: f64) -> Self {
         self.prepared = prepare(&merged_laws(&self.pieces), min_coasting_speed_mps);
         self
