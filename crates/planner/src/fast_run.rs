@@ -4,10 +4,11 @@
 //!
 //! Along a long horizon of short segments nearly every segment is such a step; a run stops
 //! at the first segment that holds a critical point, reaches the envelope, or needs the
-//! general integration (a regime or piece bound inside it, a step longer than
-//! [`crate::integrate::MAX_STEP_M`] on a piece without closed form, or a segment longer
-//! than [`crate::profile::PROFILE_POINT_SPACING_M`], which gets points inside it). The
-//! points written and the totals are exactly those of the general path.
+//! general integration (a piece below the style's coasting window, a regime or piece bound
+//! inside it, a step longer than [`crate::integrate::MAX_STEP_M`] on a piece without closed
+//! form, or a segment longer than [`crate::profile::PROFILE_POINT_SPACING_M`], which gets
+//! points inside it). The points written and the totals are exactly those of the general
+//! path.
 
 use crate::deceleration::{PreparedPiece, Retardation};
 use crate::integrate::{larger, locate, step_on_piece, Thresholds};
@@ -70,7 +71,8 @@ pub(crate) fn run(input: &RunInput<'_>, points: &mut ProfileBuffer, state: &mut 
         if piece.below_coasting_window {
             // Below the coasting window, the general path's (`Thresholds::for_piece`): a
             // third and fourth instance of the loop, inlined or not, cost the two hot ones
-            // 2-15 % more instructions per segment on the benchmark, which has no such piece.
+            // 3-16 % more instructions per segment on the benchmark, which has no such piece
+            // (docs/benchmarks.md, tenth session).
             break;
         }
         let on_piece = if piece.closed_form {
@@ -197,7 +199,6 @@ fn run_on_piece<const CLOSED_FORM: bool>(
         return false;
     }
     let (mut elapsed_s, mut braking_m) = (s.elapsed_s, s.braking_m);
-    let thresholds = input.thresholds;
     // (Zipped forwards, then reversed: one index for all four, the slices being of one
     // length.)
     for (((&start_m, &cap_mps), &[sin_alpha, cos_alpha]), slot) in
@@ -227,7 +228,7 @@ fn run_on_piece<const CLOSED_FORM: bool>(
         let road_force_n = input.retardation.road_force_n(sin_alpha, cos_alpha);
         let Some(end) = step_on_piece::<CLOSED_FORM>(
             piece,
-            thresholds,
+            input.thresholds,
             road_force_n,
             u,
             speed_mps,
