@@ -52,15 +52,9 @@ impl Thresholds {
     /// (where brake and capped stretches then have the same rate).
     #[inline(always)]
     pub(crate) fn for_piece(&self, piece: &PreparedPiece) -> Thresholds {
-        if piece.below_coasting_window {
-            self.below_coasting_window()
-        } else {
-            *self
+        if !piece.below_coasting_window {
+            return *self;
         }
-    }
-
-    /// The limits below the coasting window (see [`Thresholds::for_piece`]).
-    pub(crate) fn below_coasting_window(&self) -> Thresholds {
         let rate = smaller(self.braking_deceleration_mps2, self.max_deceleration_mps2);
         Thresholds {
             min_coasting_deceleration_mps2: rate,
