@@ -10,7 +10,7 @@
 //! points inside it). The points written and the totals are exactly those of the general
 //! path.
 
-use crate::deceleration::{PreparedPiece, Retardation};
+use crate::deceleration::{PreparedPiece, Retardation, TaylorOrder};
 use crate::integrate::{larger, locate, step_on_piece, Thresholds};
 use crate::mode::ProfileMode;
 use crate::profile::{ProfilePoint, PROFILE_POINT_SPACING_M};
@@ -75,10 +75,14 @@ pub(crate) fn run(input: &RunInput<'_>, points: &mut ProfileBuffer, state: &mut 
             // (docs/benchmarks.md, tenth session).
             break;
         }
-        let on_piece = if piece.closed_form {
-            run_on_piece::<true>(input, points, &mut s, &piece, piece_index)
-        } else {
-            run_on_piece::<false>(input, points, &mut s, &piece, piece_index)
+        let on_piece = match (piece.closed_form, piece.order) {
+            (true, _) => run_on_piece::<true, true>(input, points, &mut s, &piece, piece_index),
+            (false, TaylorOrder::Fourth) => {
+                run_on_piece::<false, true>(input, points, &mut s, &piece, piece_index)
+            }
+            (false, TaylorOrder::Third) => {
+                run_on_piece::<false, false>(input, points, &mut s, &piece, piece_index)
+            }
         };
         if !on_piece {
             break;
@@ -163,7 +167,8 @@ fn push_cruise(points: &mut ProfileBuffer, s: &mut RunState, offset_m: f64, spee
     s.last_speed_mps = speed_mps;
 }
 
-/// The run's segments on `piece` (`CLOSED_FORM` is `piece.closed_form`): true if it stopped
+/// The run's segments on `piece` (`CLOSED_FORM` is `piece.closed_form`, `FOURTH_ORDER`
+/// whether `piece.order` is [`TaylorOrder::Fourth`]): true if it stopped
 /// because u left the piece, false if the segment needs the general path.
 ///
 /// The segments, their envelope and slope are read through reversed iterators zipped with
@@ -171,7 +176,7 @@ fn push_cruise(points: &mut ProfileBuffer, s: &mut RunState, offset_m: f64, spee
 /// loop has no bounds or capacity checks; the point at a segment's start never repeats the
 /// last one (its offset is lower), so neither is that checked.
 #[inline(always)]
-fn run_on_piece<const CLOSED_FORM: bool>(
+fn run_on_piece<const CLOSED_FORM: bool, const FOURTH_ORDER: bool>(
     input: &RunInput<'_>,
     points: &mut ProfileBuffer,
     state: &mut RunState,
@@ -226,7 +231,7 @@ fn run_on_piece<const CLOSED_FORM: bool>(
             break;
         }
         let road_force_n = input.retardation.road_force_n(sin_alpha, cos_alpha);
-        let Some(end) = step_on_piece::<CLOSED_FORM>(
+        let Some(end) = step_on_piece::<CLOSED_FORM, FOURTH_ORDER>(
             piece,
             input.thresholds,
             road_force_n,

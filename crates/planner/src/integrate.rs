@@ -14,8 +14,9 @@
 //! * **free**: `d(u)` itself. On closed-form pieces (`d = alpha + beta u`) the solution
 //!   `u(x) = u0 + d(u0) expm1(2 beta x) / beta` is exact, and so are the distances to the
 //!   regime bounds (`ln_1p`). On pieces with `p / V` or `k V` terms the step is the
-//!   fourth-order Taylor expansion of `u(x)` with analytic derivatives of `d` (the same
-//!   order as RK4, one square root and one division per step), in steps of at most
+//!   Taylor expansion of `u(x)` with analytic derivatives of `d`, to the order the model
+//!   declares (fourth, as RK4, for exact regeneration; third for in-gear coasting; one
+//!   square root and one division per step), in steps of at most
 //!   [`MAX_STEP_M`]; the regime is decided at the start of each step, and a step that
 //!   leaves it (`d` crossing `min_coasting` or `max`) ends at the crossing, located to
 //!   rounding by Newton's method on `d` itself wherever `d`'s linear estimate, widened by a
@@ -24,8 +25,8 @@
 
 mod taylor;
 
-use self::taylor::taylor_step;
-use crate::deceleration::{PreparedPiece, Retardation};
+use self::taylor::{quick_step, taylor_step};
+use crate::deceleration::{PreparedPiece, Retardation, TaylorOrder};
 use crate::mode::ProfileMode;
 
 /// Longest step on pieces without a closed-form solution, m.
@@ -135,8 +136,18 @@ pub fn integrate_backward(
                 remaining_m,
                 regime_floor,
             )
+        } else if piece.order == TaylorOrder::Fourth {
+            taylor_step::<true>(
+                piece,
+                thresholds,
+                road_force_n,
+                u,
+                u.sqrt(),
+                bound_sq,
+                remaining_m,
+            )
         } else {
-            taylor_step(
+            taylor_step::<false>(
                 piece,
                 thresholds,
                 road_force_n,
@@ -211,7 +222,7 @@ pub(crate) fn single_step(
         return None;
     }
     let end = if piece.closed_form {
-        step_on_piece::<true>(
+        step_on_piece::<true, true>(
             piece,
             thresholds,
             road_force_n,
@@ -220,8 +231,18 @@ pub(crate) fn single_step(
             length_m,
             cap_speed_sq,
         )
+    } else if piece.order == TaylorOrder::Fourth {
+        step_on_piece::<false, true>(
+            piece,
+            thresholds,
+            road_force_n,
+            u,
+            u.sqrt(),
+            length_m,
+            cap_speed_sq,
+        )
     } else {
-        step_on_piece::<false>(
+        step_on_piece::<false, false>(
             piece,
             thresholds,
             road_force_n,
@@ -240,7 +261,7 @@ pub(crate) fn single_step(
 /// `CLOSED_FORM` is `piece.closed_form` (a constant, so that a caller looping on one piece
 /// compiles the one branch it takes).
 #[inline(always)]
-pub(crate) fn step_on_piece<const CLOSED_FORM: bool>(
+pub(crate) fn step_on_piece<const CLOSED_FORM: bool, const FOURTH_ORDER: bool>(
     piece: &PreparedPiece,
     thresholds: &Thresholds,
     road_force_n: f64,
@@ -295,8 +316,8 @@ pub(crate) fn step_on_piece<const CLOSED_FORM: bool>(
             });
         }
     }
-    let step = if CLOSED_FORM {
-        closed_form_step(
+    if CLOSED_FORM {
+        let step = closed_form_step(
             piece,
             thresholds,
             road_force_n,
@@ -304,41 +325,81 @@ pub(crate) fn step_on_piece<const CLOSED_FORM: bool>(
             bound_sq,
             length_m,
             Regime::Brake,
-        )
-    } else {
-        let first = taylor_step(
+        );
+        return (step.reached == Reached::End).then_some(StretchEnd {
+            speed_sq: step.speed_sq,
+            mode: step.mode,
+        });
+    }
+    // The usual Taylor-stepped segment, decided inline; the rest (a regime threshold or a
+    // bound near or inside the step) out of line, with the same result where both decide.
+    if let Some((speed_sq, mode)) = quick_step::<FOURTH_ORDER>(
+        piece,
+        thresholds,
+        road_force_n,
+        u,
+        speed_mps,
+        bound_sq,
+        length_m,
+    ) {
+        return Some(StretchEnd { speed_sq, mode });
+    }
+    taylor_segment::<FOURTH_ORDER>(
+        piece,
+        thresholds,
+        road_force_n,
+        u,
+        speed_mps,
+        bound_sq,
+        length_m,
+    )
+}
+
+/// [`step_on_piece`] on a piece without closed form, from its general Taylor step: one
+/// step, or two where the first ends at a regime threshold inside the segment.
+#[cold]
+#[inline(never)]
+fn taylor_segment<const FOURTH_ORDER: bool>(
+    piece: &PreparedPiece,
+    thresholds: &Thresholds,
+    road_force_n: f64,
+    u: f64,
+    speed_mps: f64,
+    bound_sq: f64,
+    length_m: f64,
+) -> Option<StretchEnd> {
+    let first = taylor_step::<FOURTH_ORDER>(
+        piece,
+        thresholds,
+        road_force_n,
+        u,
+        speed_mps,
+        bound_sq,
+        length_m,
+    );
+    let step = if first.reached == Reached::Bound
+        && first.speed_sq < bound_sq
+        && first.mode == piece.mode
+        && first.distance_m < length_m
+    {
+        // The step ended at a regime threshold inside the segment: what the general loop
+        // does next, the rest of the stretch from there, which needs no point of its own
+        // if the mode stays the same (across the cap, free and capped regimes alike).
+        let rest = taylor_step::<FOURTH_ORDER>(
             piece,
             thresholds,
             road_force_n,
-            u,
-            speed_mps,
+            first.speed_sq,
+            first.speed_sq.sqrt(),
             bound_sq,
-            length_m,
+            length_m - first.distance_m,
         );
-        if first.reached == Reached::Bound
-            && first.speed_sq < bound_sq
-            && first.mode == piece.mode
-            && first.distance_m < length_m
-        {
-            // The step ended at a regime threshold inside the segment: what the general loop
-            // does next, the rest of the stretch from there, which needs no point of its own
-            // if the mode stays the same (across the cap, free and capped regimes alike).
-            let rest = taylor_step(
-                piece,
-                thresholds,
-                road_force_n,
-                first.speed_sq,
-                first.speed_sq.sqrt(),
-                bound_sq,
-                length_m - first.distance_m,
-            );
-            if rest.mode != first.mode {
-                return None;
-            }
-            rest
-        } else {
-            first
+        if rest.mode != first.mode {
+            return None;
         }
+        rest
+    } else {
+        first
     };
     if step.reached != Reached::End {
         return None;

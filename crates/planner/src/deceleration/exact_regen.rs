@@ -3,7 +3,7 @@
 use rtdas_horizon::units::rpm_to_rad_per_s;
 use rtdas_vehicle::{GearInUse, Vehicle};
 
-use super::{pieces_between, ForcePiece, Retardation};
+use super::{pieces_between, ForcePiece, Retardation, TaylorOrder};
 use crate::mode::ProfileMode;
 
 /// Regenerative coasting at the machine's full braking capability: the largest force the
@@ -65,6 +65,11 @@ impl ExactRegen {
                 mode: ProfileMode::Regen,
             }
         });
-        Some(Retardation::new(vehicle, vehicle.body.mass_kg, pieces))
+        Some(Retardation::new(
+            vehicle,
+            vehicle.body.mass_kg,
+            pieces,
+            TaylorOrder::Fourth,
+        ))
     }
 }

@@ -5,7 +5,7 @@ use rtdas_horizon::units::{rad_per_s_to_rpm, rpm_to_rad_per_s};
 use rtdas_vehicle::Vehicle;
 
 use super::neutral_coasting::NeutralCoasting;
-use super::{pieces_between, ForcePiece, Retardation};
+use super::{pieces_between, ForcePiece, Retardation, TaylorOrder};
 use crate::mode::ProfileMode;
 
 /// In-gear coasting: the gear is the highest one whose engine speed stays at or above the
@@ -58,7 +58,7 @@ impl InGearCoasting {
                 }
             }
         });
-        Retardation::new(vehicle, vehicle.body.mass_kg, pieces)
+        Retardation::new(vehicle, vehicle.body.mass_kg, pieces, TaylorOrder::Third)
     }
 }
 

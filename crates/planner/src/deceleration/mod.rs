@@ -10,7 +10,8 @@
 //! acting on an effective mass, plus the rolling and slope force of the road. The
 //! backward integration ([`crate::integrate`]) solves the motion equation exactly on pieces
 //! without the `1/V` and `V` terms (neutral coasting, the seed's constant force, torque-
-//! limited regeneration) and with fourth-order Taylor steps on the others.
+//! limited regeneration) and with Taylor steps on the others, of the order the model
+//! declares ([`TaylorOrder`]).
 //!
 //! | model | type | pieces |
 //! |---|---|---|
@@ -108,6 +109,8 @@ pub(crate) struct PreparedPiece {
     pub linear_n_s_per_m: f64,
     /// Only constant and V^2 terms.
     pub closed_form: bool,
+    /// Order of the Taylor steps on this piece (pieces without closed form).
+    pub order: TaylorOrder,
     /// The Taylor step's coefficients (pieces with `p / V` or `k V` terms).
     pub taylor: TaylorCoefficients,
     /// Bound on `|f''|` (`f = du/dx`, derivatives in `u`) over the piece, m^-3 s^2: the
@@ -181,7 +184,7 @@ fn merged_laws(pieces: &[ForcePiece]) -> Vec<ForcePiece> {
 
 /// `merged` prepared for the integration, the piece holding `window_mps` (if above 0)
 /// split there and the pieces below it marked as below the coasting window.
-fn prepare(merged: &[ForcePiece], window_mps: f64) -> Vec<PreparedPiece> {
+fn prepare(merged: &[ForcePiece], window_mps: f64, order: TaylorOrder) -> Vec<PreparedPiece> {
     let mut pieces: Vec<ForcePiece> = Vec::with_capacity(merged.len() + 1);
     let mut lower_mps = 0.0;
     for piece in merged {
@@ -213,6 +216,7 @@ fn prepare(merged: &[ForcePiece], window_mps: f64) -> Vec<PreparedPiece> {
                 power_w: piece.power_w,
                 linear_n_s_per_m: piece.linear_n_s_per_m,
                 closed_form: piece.is_closed_form(),
+                order,
                 taylor: TaylorCoefficients::of(piece),
                 second_derivative_bound: second_derivative_bound(piece, lower_speed_sq),
                 mode: piece.mode,
@@ -235,12 +239,41 @@ fn second_derivative_bound(piece: &ForcePiece, lower_speed_sq: f64) -> f64 {
             + 0.25 * piece.linear_n_s_per_m.abs() / (u * speed_mps))
 }
 
+/// Order of the Taylor steps on pieces without closed form ([`crate::integrate`]): a
+/// property of the model, whose speed-dependent terms set the size of the truncated terms.
+///
+/// The truncation error of one step of `h` metres is about the first term left out,
+/// `h^(n+1) u^(n+1) / (n+1)!`. Against RK4 over the seeded sweeps and first-gear descents
+/// of `tests/integration_sweep.rs` (tolerance 1e-3 km/h), the largest differences over the
+/// shipped vehicles were (`docs/benchmarks.md`, eleventh session):
+///
+/// | model | third order | fourth order |
+/// |---|---|---|
+/// | in-gear coasting | 2.95e-4 km/h (Ford Fusion, first gear) | 8.6e-5 km/h |
+/// | exact regeneration | 9.5e-4 km/h | 1.24e-4 km/h |
+///
+/// Third order takes the in-gear pass about 7 % faster; for exact regeneration it would
+/// leave no margin to the tolerance.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum TaylorOrder {
+    /// `h f (1 + a/2 + a^2/6 + h^2 f''/6 f)`: in-gear coasting, whose `k V` (engine friction
+    /// rising with speed) and `p / V` (the auxiliary load, a few hundred watts) are small
+    /// corrections to drag and the engine's constant friction.
+    Third,
+    /// Third order plus `h^4/24 (f''' f^3 + 4 f'' f' f^2 + f'^3 f)`: exact regeneration,
+    /// whose `p / V` is the machine's whole power-limited force (tens of kilowatts), with
+    /// derivatives 10-100 times those of in-gear coasting at the same speed.
+    Fourth,
+}
+
 /// A vehicle's retarding-force characteristic with the pedal released: pieces ordered by
 /// speed, plus what the road's slope and rolling resistance act on.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Retardation {
     pieces: Vec<ForcePiece>,
     prepared: Vec<PreparedPiece>,
+    /// Order of the Taylor steps on the pieces without closed form.
+    order: TaylorOrder,
     /// Mass on which gravity (slope and rolling) acts, kg.
     gravity_mass_kg: f64,
     /// Rolling-resistance coefficient.
@@ -250,16 +283,22 @@ pub struct Retardation {
 impl Retardation {
     /// A characteristic from pieces. `pieces` must be non-empty with strictly increasing
     /// upper speeds, the last one infinite; the model constructors guarantee it.
-    fn new(vehicle: &Vehicle, gravity_mass_kg: f64, mut pieces: Vec<ForcePiece>) -> Self {
+    fn new(
+        vehicle: &Vehicle,
+        gravity_mass_kg: f64,
+        mut pieces: Vec<ForcePiece>,
+        order: TaylorOrder,
+    ) -> Self {
         pieces.retain(|piece| piece.upper_speed_mps > 0.0);
         pieces.dedup_by(|later, earlier| later.upper_speed_mps <= earlier.upper_speed_mps);
         if let Some(last) = pieces.last_mut() {
             last.upper_speed_mps = f64::INFINITY;
         }
-        let prepared = prepare(&merged_laws(&pieces), 0.0);
+        let prepared = prepare(&merged_laws(&pieces), 0.0, order);
         Retardation {
             pieces,
             prepared,
+            order,
             gravity_mass_kg,
             rolling_resistance_coefficient: vehicle.body.rolling_resistance_coefficient,
         }
@@ -270,7 +309,11 @@ impl Retardation {
     /// it are marked as below the window, where the integration does not coast at less
     /// than the braking rate.
     pub fn with_coasting_window(mut self, min_coasting_speed_mps: f64) -> Self {
-        self.prepared = prepare(&merged_laws(&self.pieces), min_coasting_speed_mps);
+        self.prepared = prepare(
+            &merged_laws(&self.pieces),
+            min_coasting_speed_mps,
+            self.order,
+        );
         self
     }
 

@@ -2,7 +2,7 @@
 
 use rtdas_vehicle::Vehicle;
 
-use super::{ForcePiece, Retardation};
+use super::{ForcePiece, Retardation, TaylorOrder};
 use crate::mode::ProfileMode;
 
 /// Neutral coasting: `m_eff V dV/ds = -(f m g cos a + m g sin a) - C_AD V^2`, with the
@@ -27,6 +27,12 @@ impl NeutralCoasting {
 
     /// The retarding characteristic.
     pub fn retardation(self, vehicle: &Vehicle) -> Retardation {
-        Retardation::new(vehicle, vehicle.body.mass_kg, vec![Self::piece(vehicle)])
+        Retardation::new(
+            vehicle,
+            vehicle.body.mass_kg,
+            vec![Self::piece(vehicle)],
+            // (Closed form throughout: no Taylor step.)
+            TaylorOrder::Fourth,
+        )
     }
 }

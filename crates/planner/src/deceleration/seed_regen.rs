@@ -3,7 +3,7 @@
 use rtdas_vehicle::seed_regen::SeedRegenConstants;
 use rtdas_vehicle::Vehicle;
 
-use super::{ForcePiece, Retardation};
+use super::{ForcePiece, Retardation, TaylorOrder};
 use crate::mode::ProfileMode;
 
 /// The seed's model exactly: air drag and regeneration merged into `F_const` (the minimum
@@ -26,6 +26,12 @@ impl SeedRegen {
             linear_n_s_per_m: 0.0,
             mode: ProfileMode::Regen,
         };
-        Some(Retardation::new(vehicle, constants.mass_kg, vec![piece]))
+        Some(Retardation::new(
+            vehicle,
+            constants.mass_kg,
+            vec![piece],
+            // (Closed form throughout: no Taylor step.)
+            TaylorOrder::Fourth,
+        ))
     }
 }

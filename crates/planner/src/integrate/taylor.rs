@@ -1,22 +1,25 @@
-//! The fourth-order Taylor step on pieces whose force has `p / V` or `k V` terms (no
-//! closed form): power-limited regeneration, engine drag rising with speed.
+//! The Taylor step on pieces whose force has `p / V` or `k V` terms (no closed form):
+//! power-limited regeneration, engine drag rising with speed; third or fourth order, as the
+//! model declares ([`crate::deceleration::TaylorOrder`]).
 //!
 //! One step from `u = V^2` over at most [`MAX_STEP_M`], in the regime decided at its start
 //! (brake, free, capped), ending early where it reaches the piece's or the cap's bound or
-//! leaves its regime. Truncation error per step: the expansion's next term,
-//! `h^5 u^(5) / 120`; measured against RK4 with 1 mm steps in
-//! `tests/profile_oracles.rs` (under 1e-6 km/h after 1.3 km), and against an RK4 that cuts
-//! its steps at regime and gear changes in `tests/integration_sweep.rs` (seeded sweeps and
-//! first-gear descents, within 1e-3 km/h; the RK4's own error there is about 1e-4 km/h).
+//! leaves its regime ([`taylor_step`]); [`quick_step`] is the same step over a whole segment
+//! where no crossing needs locating, the fast paths' common case. Truncation error per step:
+//! the expansion's next term, `h^(n+1) u^(n+1) / (n+1)!`; measured against RK4 with 1 mm
+//! steps in `tests/profile_oracles.rs` (under 1e-5 km/h after 1.3 km), and against an RK4
+//! that cuts its steps at regime and gear changes in `tests/integration_sweep.rs` (seeded
+//! sweeps and first-gear descents, within 1e-3 km/h; the RK4's own error there is about
+//! 1e-4 km/h).
 
 use super::{smaller, Reached, Regime, Step, Thresholds, MAX_STEP_M};
-use crate::deceleration::PreparedPiece;
+use crate::deceleration::{PreparedPiece, TaylorCoefficients};
 use crate::mode::ProfileMode;
 
 /// The step from `u` (with `speed_mps = sqrt(u)`) over at most `remaining_m`, never past
 /// `bound_sq`.
 #[inline(always)]
-pub(super) fn taylor_step(
+pub(super) fn taylor_step<const FOURTH_ORDER: bool>(
     piece: &PreparedPiece,
     thresholds: &Thresholds,
     road_force_n: f64,
@@ -86,33 +89,11 @@ pub(super) fn taylor_step(
         }
         Regime::Free => {}
     }
-    // The fourth-order Taylor expansion of u(x + h) (derivatives of f in u marked '),
-    //   h f + h^2/2 f' f + h^3/6 (f'' f^2 + f'^2 f) + h^4/24 (f''' f^3 + 4 f'' f' f^2 + f'^3 f),
-    // with a = h f': h f (1 + a/2 + a^2 (1/6 + a/24) + h^2 f''/6 f (1 + a) + h^3 f'''/24 f^2).
-    let h2 = h * h;
-    let a = h * t.f1_constant + speed_mps * (h * f1_per_speed);
-    let h2_f2_sixth =
-        speed_mps * (h2 * (y * y) * (t.f2_sixth_polynomial[0] + t.f2_sixth_polynomial[1] * y));
-    let hf = h * f;
+    let expansion = Expansion::at(t, h, speed_mps, y, f, f1_per_speed);
     let mut next_sq = match regime {
         Regime::Brake => brake_sq,
         Regime::Capped => capped_sq,
-        Regime::Free => {
-            let h3_f3_twenty_fourth = speed_mps
-                * (h2
-                    * h
-                    * (y * y * y)
-                    * (t.f3_twenty_fourth_polynomial[0] + t.f3_twenty_fourth_polynomial[1] * y));
-            // Multiplications by the constants' reciprocals: a division by 6 or 24 would stay
-            // a division (not exact in binary) on the loop-carried chain.
-            const SIXTH: f64 = 1.0 / 6.0;
-            const TWENTY_FOURTH: f64 = 1.0 / 24.0;
-            let first = hf * (0.5 * a);
-            let in_a = (hf * (SIXTH + TWENTY_FOURTH * a)) * (a * a);
-            let in_f2 = (hf * (h2_f2_sixth * f)) * (1.0 + a);
-            let in_f3 = hf * (h3_f3_twenty_fourth * (f * f));
-            (u + hf) + (first + (in_a + (in_f2 + in_f3)))
-        }
+        Regime::Free => expansion.free_step_sq::<FOURTH_ORDER>(t, u, h, speed_mps, y, f),
     };
     if regime == Regime::Free {
         // (A step switched to the free law above starts beyond its threshold: f there is
@@ -163,6 +144,7 @@ pub(super) fn taylor_step(
         //   r = rho (1 - a rho / 2 + (a^2 / 3 - h^2 f''/6 f) rho^2).
         let fraction = match regime {
             Regime::Free => {
+                let Expansion { a, h2_f2_sixth, hf } = expansion;
                 let rho = (stop_sq - u) / hf;
                 rho * (1.0 - 0.5 * a * rho + (a * a * (1.0 / 3.0) - h2_f2_sixth * f) * (rho * rho))
             }
@@ -188,6 +170,123 @@ pub(super) fn taylor_step(
             mode,
             regime,
             reached,
+        }
+    }
+}
+
+/// [`taylor_step`] over a whole segment of `length_m` (at most [`MAX_STEP_M`]) where it is
+/// decided without locating a crossing: the step stays in one regime by the same tests
+/// (free: f and its linear estimate at the step's end inside the thresholds narrowed by
+/// the curvature margin; brake or capped: the estimate widened by it on the far side) and
+/// ends below `bound_sq`. Then the result is `taylor_step`'s to the bit, from the same
+/// expressions; `None` leaves the segment to it.
+#[inline(always)]
+pub(super) fn quick_step<const FOURTH_ORDER: bool>(
+    piece: &PreparedPiece,
+    thresholds: &Thresholds,
+    road_force_n: f64,
+    u: f64,
+    speed_mps: f64,
+    bound_sq: f64,
+    length_m: f64,
+) -> Option<(f64, ProfileMode)> {
+    let t = &piece.taylor;
+    let y = 1.0 / u;
+    let h = length_m;
+    let (f, f1_per_speed, f1) = FreeLaw::of(piece, road_force_n).terms(u, speed_mps, y);
+    let two_min = 2.0 * thresholds.min_coasting_deceleration_mps2;
+    let two_max = 2.0 * thresholds.max_deceleration_mps2;
+    let margin = |delta_sq: f64| 0.5 * piece.second_derivative_bound * (delta_sq * delta_sq);
+    let margin_f = margin(2.0 * MAX_STEP_M * two_max);
+    let (low, high) = (two_min + margin_f, two_max - margin_f);
+    // (Each test is written so that a NaN fails it: the segment is then `taylor_step`'s.)
+    let (next_sq, mode) = if f >= low && f <= high {
+        let next_sq = Expansion::at(t, h, speed_mps, y, f, f1_per_speed)
+            .free_step_sq::<FOURTH_ORDER>(t, u, h, speed_mps, y, f);
+        let end_f = f + f1 * (next_sq - u);
+        let stays_free = end_f >= low && end_f <= high;
+        stays_free.then_some((next_sq, piece.mode))
+    } else if f < two_min {
+        let brake_sq = u + 2.0 * thresholds.braking_deceleration_mps2 * h;
+        let delta_sq = brake_sq - u;
+        let stays_braking = f + f1 * delta_sq + margin(delta_sq) < two_min;
+        stays_braking.then_some((brake_sq, ProfileMode::Brake))
+    } else if f > two_max {
+        let capped_sq = u + two_max * h;
+        let delta_sq = capped_sq - u;
+        let stays_capped = f + f1 * delta_sq - margin(delta_sq) > two_max;
+        stays_capped.then_some((capped_sq, piece.mode))
+    } else {
+        None
+    }?;
+    (next_sq < bound_sq).then_some((next_sq, mode))
+}
+
+/// The free law's Taylor terms at a step's start that do not depend on the order:
+/// `a = h f'`, `h^2 f''/6` and `h f`.
+#[derive(Debug, Clone, Copy)]
+struct Expansion {
+    a: f64,
+    h2_f2_sixth: f64,
+    hf: f64,
+}
+
+impl Expansion {
+    #[inline(always)]
+    fn at(
+        t: &TaylorCoefficients,
+        h: f64,
+        speed_mps: f64,
+        y: f64,
+        f: f64,
+        f1_per_speed: f64,
+    ) -> Self {
+        Expansion {
+            a: h * t.f1_constant + speed_mps * (h * f1_per_speed),
+            h2_f2_sixth: speed_mps
+                * ((h * h) * (y * y) * (t.f2_sixth_polynomial[0] + t.f2_sixth_polynomial[1] * y)),
+            hf: h * f,
+        }
+    }
+
+    /// `u(x + h)` under the free law from `u` (where f is `f`, `y = 1/u`): the Taylor
+    /// expansion (derivatives of f in u marked ') to fourth order,
+    /// `h f + h^2/2 f' f + h^3/6 (f'' f^2 + f'^2 f) + h^4/24 (f''' f^3 + 4 f'' f' f^2 + f'^3 f)`,
+    /// summed with `a = h f'` as
+    /// `h f (1 + a/2 + a^2 (1/6 + a/24) + h^2 f''/6 f (1 + a) + h^3 f'''/24 f^2)`;
+    /// or to third order (`FOURTH_ORDER` false), `h f (1 + a/2 + a^2/6 + h^2 f''/6 f)`.
+    /// Summed as a tree rather than by Horner's rule: everything that needs only u, 1/u and
+    /// h runs beside the square root.
+    #[inline(always)]
+    fn free_step_sq<const FOURTH_ORDER: bool>(
+        self,
+        t: &TaylorCoefficients,
+        u: f64,
+        h: f64,
+        speed_mps: f64,
+        y: f64,
+        f: f64,
+    ) -> f64 {
+        let Expansion { a, h2_f2_sixth, hf } = self;
+        // Multiplications by the constants' reciprocals: a division by 6 or 24 would stay
+        // a division (not exact in binary) on the loop-carried chain.
+        const SIXTH: f64 = 1.0 / 6.0;
+        const TWENTY_FOURTH: f64 = 1.0 / 24.0;
+        let first = hf * (0.5 * a);
+        if FOURTH_ORDER {
+            let h3_f3_twenty_fourth = speed_mps
+                * ((h * h)
+                    * h
+                    * (y * y * y)
+                    * (t.f3_twenty_fourth_polynomial[0] + t.f3_twenty_fourth_polynomial[1] * y));
+            let in_a = (hf * (SIXTH + TWENTY_FOURTH * a)) * (a * a);
+            let in_f2 = (hf * (h2_f2_sixth * f)) * (1.0 + a);
+            let in_f3 = hf * (h3_f3_twenty_fourth * (f * f));
+            (u + hf) + (first + (in_a + (in_f2 + in_f3)))
+        } else {
+            let in_a = (hf * SIXTH) * (a * a);
+            let in_f2 = hf * (h2_f2_sixth * f);
+            (u + hf) + (first + (in_a + in_f2))
         }
     }
 }
