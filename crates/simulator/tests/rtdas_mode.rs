@@ -215,7 +215,7 @@ fn honouring_the_release_points_meets_the_critical_speeds() {
             }
             // On the town horizon the window brakes the last metres to the stops instead
             // of rolling up to them (docs/validation.md: 152.4 s lost against 79.3 in
-            // neutral, 103.8 against 58.5 in gear).
+            // neutral, 103.9 against 58.5 in gear).
             if name == "town-and-motorway" {
                 assert!(
                     time_lost_s[1] < 0.7 * time_lost_s[0],

@@ -11,7 +11,7 @@
 //! backward integration ([`crate::integrate`]) solves the motion equation exactly on pieces
 //! without the `1/V` and `V` terms (neutral coasting, the seed's constant force, torque-
 //! limited regeneration) and with Taylor steps on the others, of the order the model
-//! declares ([`TaylorOrder`]).
+//! declares (`TaylorOrder`, crate-internal).
 //!
 //! | model | type | pieces |
 //! |---|---|---|
