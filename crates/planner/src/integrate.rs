@@ -258,8 +258,9 @@ pub(crate) fn single_step(
 
 /// [`single_step`] on `piece`, which holds `u` (at or above 0, below `cap_speed_sq`);
 /// `speed_mps` is `sqrt(u)` where the piece is not closed-form (unused otherwise).
-/// `CLOSED_FORM` is `piece.closed_form` (a constant, so that a caller looping on one piece
-/// compiles the one branch it takes).
+/// `CLOSED_FORM` is `piece.closed_form` and `FOURTH_ORDER` whether `piece.order` is
+/// [`TaylorOrder::Fourth`] (constants, so that a caller looping on one piece compiles the
+/// one branch it takes; `FOURTH_ORDER` is unused on closed-form pieces).
 #[inline(always)]
 pub(crate) fn step_on_piece<const CLOSED_FORM: bool, const FOURTH_ORDER: bool>(
     piece: &PreparedPiece,
